@@ -19,6 +19,7 @@ parts:
       - file: book/which_parameters
   - caption: Beyond the paper
     chapters:
+      - file: book/periodic
       - file: book/montecarlo
   - caption: The reproduction report
     chapters:

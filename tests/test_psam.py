@@ -113,7 +113,8 @@ def test_bad_input():
 def test_cli_rms_json(capsys):
     assert cli.main(["rms", "--v", "50", "--kappa", "0.2", "--amplitude", "0.01", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert set(out) == {"rms_z", "rms_u", "rms_z_first_order", "rms_u_first_order"}
+    assert set(out) == {"rms_z", "rms_u", "rms_z_first_order", "rms_u_first_order", "harmonics"}
+    assert isinstance(out["harmonics"], int) and out["harmonics"] >= 2
     hz, hu = frf(TRACK, 50.0, 10.0)
     assert out["rms_z_first_order"] == pytest.approx(abs(hz) * TRACK.kbar * 0.01 / math.sqrt(2))
     assert out["rms_z"] == pytest.approx(out["rms_z_first_order"], rel=2e-3)

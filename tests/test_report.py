@@ -52,3 +52,12 @@ def test_fig8_rows():
 def test_quasistatic_row():
     (row,) = report.quasistatic_rows(tv.preset("verification"))
     assert row["verdict"] == "agree" and "%" in row["ours"]
+
+
+def test_fem_form_row():
+    """The row measures the convergence orders: about 2 as printed, about 4 by parts."""
+    (row,) = report.fem_form_rows(tv.preset("verification"))
+    assert row["verdict"] == "partly"
+    import re
+    p, q = (float(x) for x in re.findall(r"Le\^([0-9.]+)", row["ours"]))
+    assert 1.8 < p < 2.2 and q > 3.5

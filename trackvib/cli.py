@@ -144,6 +144,9 @@ def _add_rms(sub):
                    help="time step [s] (newmark; default: the largest the rules allow)")
     p.add_argument("--Le", type=_float, metavar="LE",
                    help="element length [m] (default: from the discretisation rules)")
+    p.add_argument("--form", choices=("consistent", "paper"), default="consistent",
+                   help="weak form of the FE convective term v D u''': consistent (by parts, "
+                        "converges as Le^4; default) or paper (Eq. 41 as printed, Le^2)")
     return p
 
 
@@ -151,11 +154,14 @@ def _run_rms(args):
     from .psam import single_harmonic
     track = track_from_args(args)
     r = single_harmonic(track, args.v, args.kappa, args.amplitude, method=args.method,
-                        Le=args.Le, dt=args.dt)
+                        Le=args.Le, dt=args.dt, form=args.form)
     keys = ("rms_z", "rms_u", "rms_z_first_order", "rms_u_first_order")
     obj = {k: float(r[k]) for k in keys}
+    obj["harmonics"] = r.get("H")          # H of the periodic solve (None for newmark)
+    extra = f", H = {r['H']} harmonics" if "H" in r else ""
     lines = [f"v = {args.v:g} m/s, kappa = {args.kappa:g} rad/m, A = {args.amplitude:g}, "
-             f"method {args.method} ({r['ndof']} DOFs, Le = {r['Le']:.4g} m)"]
+             f"method {args.method} ({r['ndof']} DOFs, Le = {r['Le']:.4g} m{extra}, "
+             f"form {args.form})"]
     lines += [f"{k:<18} {obj[k]:.9e} m" for k in keys]
     _emit(args, obj, lines)
 
@@ -177,6 +183,9 @@ def _add_table(sub):
     p.add_argument("--n", type=int, default=10, metavar="N",
                    help="wavenumbers per sigma integral (2N used, N for the convergence check)")
     p.add_argument("--xc", type=_float, metavar="XC", help="correlation length [m] (default: preset's)")
+    p.add_argument("--form", choices=("consistent", "paper"), default="consistent",
+                   help="weak form of the FE convective term v D u''': consistent (by parts, "
+                        "converges as Le^4; default) or paper (Eq. 41 as printed, Le^2)")
     return p
 
 
@@ -191,7 +200,7 @@ def _run_table(args):
         raise ParameterError(f"--n must be >= 2, got {args.n}")
     # on all cores, cached and resumable (trackvib.results); progress on a terminal only
     ez, eu, _ = table_grid(track, field, convention=args.convention, n=args.n, method=args.method,
-                           progress=sys.stderr.isatty())
+                           progress=sys.stderr.isatty(), form=args.form)
     ours = (ez if args.number == 1 else eu).tolist()
     paper = TABLE1 if args.number == 1 else TABLE2
     obj = {"v": list(TABLE_V), "V": list(TABLE_VARIATION), "ours": ours, "paper": paper}

@@ -47,9 +47,10 @@ from .params import Field, ParameterError, Track, check_positive
 from .fem.assembly import assemble, make_mesh, default_domain
 from .fem.periodic import harmonic_balance
 from .fem import newmark as _nm
+from .fem.boundary import FORMS
 
 __all__ = ["accurate_element_length", "single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "sigma_grid", "SigmaResult",
-           "ADOPTED_CONVENTION",
+           "ADOPTED_CONVENTION", "DEFAULT_FORM", "FORMS",
            "periodic_model", "METHODS", "CONVENTIONS", "first_order_frf"]
 
 METHODS = ("periodic", "newmark")
@@ -60,17 +61,25 @@ CONVENTIONS = ("variance", "amplitude")
 #: the convention that reproduces the paper's Tables 1-2 (book/which_parameters.ipynb)
 ADOPTED_CONVENTION = "amplitude"
 
+#: weak form of the convective term v D u''' used by the P-SAM: ``"consistent"`` (by parts,
+#: first-order error ~1e-5 on the accurate mesh, converging as Le^4) rather than the
+#: paper's ``"paper"`` (Eq. 41 as printed: ~1e-3, as Le^2); see trackvib.fem.elements
+DEFAULT_FORM = "consistent"
+
 #: elements per shortest flexural length scale 2 pi/|K| for the periodic solver
-#: (finer than the paper's 5: the convective v D N''' term converges only as Le^2)
+#: (finer than the paper's 5; chosen when only the paper's form existed, whose convective
+#: term converges as Le^2 -- kept, so that form="paper" stays within about 0.1 %)
 PERIODIC_ELEMENTS_PER_WAVELENGTH = 20
-#: and at most this fraction of the convective length EI/(v D): the error of the
-#: non-conforming v D N''' term grows like (Le v D / EI)^2
+#: and at most this fraction of the convective length EI/(v D) (for the same reason: the
+#: error of the paper's non-conforming term grows like (Le v D / EI)^2)
 CONVECTIVE_FRACTION = 0.06
 
 
 def accurate_element_length(track: Track, v: float, kappa: float) -> float:
-    """Element length for about 0.05 % first-order accuracy: 20 per flexural length
-    scale, 10 per stiffness wavelength, and at most 0.06 EI/(v D)."""
+    """Element length of the P-SAM mesh: 20 per flexural length scale, 10 per stiffness
+    wavelength, and at most 0.06 EI/(v D).  First-order error at most about 0.002 % with the
+    consistent form (0.13 % with the paper's form, whose error falls only as Le^2; the
+    convective-length cap was chosen for that form)."""
     r = _nm.rules(track, v, kappa)
     Le = min(r.flexural_wavelength / PERIODIC_ELEMENTS_PER_WAVELENGTH,
              r.stiffness_wavelength / _nm.ELEMENTS_PER_STIFFNESS_WAVELENGTH)
@@ -116,9 +125,11 @@ def _check(v, kappa, A):
                              f"foundation stiffness kbar(1 + A cos) non-positive), got {A!r}")
 
 
-def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, tol=1e-6):
+def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, tol=1e-6,
+                   form: str = DEFAULT_FORM):
     """Mesh for the periodic (harmonic-balance) solver: :func:`accurate_element_length`,
-    domain where ū exceeds ``tol`` of its peak."""
+    domain where ū exceeds ``tol`` of its peak; ``form`` of the convective term
+    (:mod:`trackvib.fem.elements`)."""
     r = _nm.rules(track, v, kappa)
     if Le is None:
         Le = accurate_element_length(track, v, kappa)
@@ -126,20 +137,22 @@ def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, t
         raise ParameterError(
             f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m")
     xb, xf = default_domain(track, v, tol) if domain is None else domain
-    return assemble(track, v, make_mesh(Le, xb, xf))
+    return assemble(track, v, make_mesh(Le, xb, xf), form)
 
 
 def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str = "periodic",
-                    Le=None, dt=None, domain=None, mesh: str = "accurate", **kw) -> dict:
+                    Le=None, dt=None, domain=None, mesh: str = "accurate",
+                    form: str = DEFAULT_FORM, **kw) -> dict:
     """rms of z - zbar and u(0) - ubar(0) [m] in the stationary state for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`, with the first-order values of the perturbation
     method for the same harmonic (:math:`|H|\\bar k A/\\sqrt2`).
 
     Without ``Le``, ``mesh="accurate"`` uses :func:`accurate_element_length`,
-    ``mesh="fine"`` a quarter of it (first-order error below 0.01 %: the error falls as
-    Le^2, see ``tests/test_psam.py``) and ``mesh="paper"`` the largest element the paper's
-    rules allow
-    (:func:`trackvib.fem.newmark.rules`)."""
+    ``mesh="fine"`` a quarter of it (the first-order error falls by 256 with the consistent
+    form, by 16 with the paper's: ``tests/test_fem_periodic.py``) and ``mesh="paper"`` the
+    largest element the paper's rules allow
+    (:func:`trackvib.fem.newmark.rules`).  ``form``: the weak form of the convective term,
+    :data:`DEFAULT_FORM` or the paper's ``"paper"``."""
     _check(v, kappa, A)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
@@ -152,7 +165,7 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     if method == "periodic":
         if dt is not None:
             raise ParameterError("dt applies to method 'newmark' only")
-        model = periodic_model(track, v, kappa, Le, domain)
+        model = periodic_model(track, v, kappa, Le, domain, form=form)
         res = harmonic_balance(model, kappa, A, **kw)
         extra = {"H": res.H}
     else:
@@ -163,7 +176,7 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
             # the paper's 5 elements per flexural wavelength leave a first-order error of
             # about 2 % at v = 100 m/s (FE chapter); use the periodic solver's finer mesh
             Le = accurate_element_length(track, v, kappa)
-        model = _nm.newmark_model(track, v, kappa, Le, domain)
+        model = _nm.newmark_model(track, v, kappa, Le, domain, form=form)
         res = _nm.integrate(model, kappa, A, dt=dt, **kw)
         extra = {"periods": res.periods, "steps_per_period": res.steps_per_period,
                  "dt": res.dt, "stationary": res.stationary}

@@ -14,7 +14,7 @@ from .presets import preset
 from .quasistatic import critical_velocity
 
 __all__ = ["AGREE_PP", "PARTLY_PP", "verdict_pp", "vcr_rows", "table_rows", "claim_rows",
-           "spectrum_rows", "quasistatic_rows", "fig8_rows", "statement_rows", "montecarlo_rows", "markdown"]
+           "spectrum_rows", "quasistatic_rows", "fig8_rows", "fem_form_rows", "statement_rows", "montecarlo_rows", "markdown"]
 
 #: a table cell agrees if |ours - paper| <= AGREE_PP %-points, partly if <= PARTLY_PP
 AGREE_PP, PARTLY_PP = 1.0, 3.0
@@ -203,10 +203,8 @@ def fig8_rows(track, v=50.0, kappa=0.2) -> list[dict]:
     out = {}
     for A in (0.01, 0.5):
         r = harmonic_balance(model, kappa, A)
-        c = r.a[:, model.mesh.iz].copy()
-        c[r.H] -= r.abar[model.mesh.iz]
-        ms = np.abs(c) ** 2
-        first = float((ms[r.H - 1] + ms[r.H + 1]) / ms.sum())
+        ms = r.mean_square_by_harmonic(model.mesh.iz)
+        first = float(ms[1] / ms.sum())
         t = np.linspace(0.0, 2 * np.pi / (kappa * v), 2001)
         z = r.series(t, model.mesh.iz) - r.abar[model.mesh.iz]
         asym = float((-z.min() - z.max()) / (-z.min() + z.max()))
@@ -220,6 +218,30 @@ def fig8_rows(track, v=50.0, kappa=0.2) -> list[dict]:
                  f"asymmetry (-min - max)/(-min + max) = {out[0.5][1]:+.3f} (V = 0.01: {out[0.01][1]:+.4f})",
                  "agree" if out[0.5][0] < 0.99 and out[0.5][1] > 0.05 else "disagree", "", "psam")]
     return rows
+
+
+def fem_form_rows(track, v=100.0, kappa=0.2) -> list[dict]:
+    """Eq. (41) as printed: the order of convergence of the first-order FE response with
+    the convective term v D N''' integrated element by element, and by parts."""
+    from .fem.periodic import first_order
+    from .psam import accurate_element_length, first_order_frf, periodic_model
+    hz = abs(first_order_frf(track, v, kappa * v)[0])
+    Le0 = accurate_element_length(track, v, kappa)
+    out = {}
+    for form in ("paper", "consistent"):
+        e = []
+        for Le in (2 * Le0, Le0):
+            model = periodic_model(track, v, kappa, Le=Le, form=form)
+            e.append(abs(abs(first_order(model, kappa)[model.mesh.iz]) / hz - 1))
+        out[form] = (np.log2(e[0] / e[1]), e[1])
+    (p, ep), (q, eq) = out["paper"], out["consistent"]
+    return [_row("Eq. (41): element matrices with the convective term v D N''' integrated "
+                 "element by element", "Galerkin FE as printed",
+                 f"first-order error at v = {v:g} m/s falls as Le^{p:.2f} ({100 * ep:.3f} % on the "
+                 f"P-SAM mesh); integrated by parts as Le^{q:.2f} ({100 * eq:.5f} %)",
+                 "partly" if p < 3 < q else "disagree",
+                 "u''' of a Hermite cubic has Dirac deltas at the nodes that the element integral "
+                 "misses (non-conforming); the book's P-SAM uses the by-parts form", "fem_model")]
 
 
 def statement_rows(checks: dict) -> list[dict]:

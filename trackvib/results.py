@@ -35,28 +35,33 @@ def cache_dir() -> Path:
 
 
 def table_cell(track: Track, field: Field, v: float, V: float, convention: str, n: int,
-               method: str, check: bool = True):
+               method: str, check: bool = True, form: str | None = None):
     """One cell of Tables 1-2: :func:`trackvib.psam.sigma` (module-level, so it can be
     sent to worker processes and cached)."""
-    from .psam import sigma
-    return sigma(track, v, field, V, convention, n, method, check=check)
+    from .psam import DEFAULT_FORM, sigma
+    return sigma(track, v, field, V, convention, n, method, check=check,
+                 form=DEFAULT_FORM if form is None else form)
 
 
 def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | None = None,
                n: int = 10, method: str = "periodic", check: bool = True, n_jobs: int = -1,
-               progress: bool = True, cache=True):
+               progress: bool = True, cache=True, form: str | None = None):
     """Tables 1-2 (relative error of sigma, FE vs perturbation, %), cached.
+
+    ``form``: weak form of the FE convective term (default
+    :data:`trackvib.psam.DEFAULT_FORM`).
 
     Returns ``(err_z, err_u, results)`` exactly as :func:`trackvib.psam.sigma_grid`, whose
     cells it computes in parallel and caches.
     """
     from .paper import TABLE_V, TABLE_VARIATION
-    from .psam import ADOPTED_CONVENTION
+    from .psam import ADOPTED_CONVENTION, DEFAULT_FORM
     convention = ADOPTED_CONVENTION if convention is None else convention
+    form = DEFAULT_FORM if form is None else form
     vs = list(TABLE_V if vs is None else vs)
     Vs = list(TABLE_VARIATION if Vs is None else Vs)
     tasks = [dict(track=track, field=field, v=float(v), V=float(V), convention=convention,
-                  n=int(n), method=method, check=bool(check)) for v in vs for V in Vs]
+                  n=int(n), method=method, check=bool(check), form=form) for v in vs for V in Vs]
     flat = sweep(table_cell, tasks, cache=cache_dir() if cache else None, n_jobs=n_jobs,
                  progress=progress, desc=f"P-SAM cells ({convention}, n = {n})")
     res = [flat[i * len(Vs):(i + 1) * len(Vs)] for i in range(len(vs))]

@@ -68,7 +68,8 @@ in {doc}`psam`. The paper's figures are not available, only its descriptions of 
 those descriptions.
 """),
 ("code", r"""
-rows_fig = report.spectrum_rows(track, res) + report.quasistatic_rows(track) + report.fig8_rows(track)
+rows_fig = (report.spectrum_rows(track, res) + report.quasistatic_rows(track)
+            + report.fem_form_rows(track) + report.fig8_rows(track))
 display(Markdown(report.markdown(rows_fig)))
 """),
 ("md", r"""

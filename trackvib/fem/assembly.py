@@ -122,6 +122,7 @@ class FEModel:
     C: sp.csr_matrix
     K: sp.csr_matrix
     F: np.ndarray
+    form: str = "paper"
     _ref: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -174,13 +175,16 @@ class FEModel:
         return self._element_scatter(blocks)
 
 
-def assemble(track: Track, v: float, mesh: Mesh) -> FEModel:
-    """Assemble M, C, K (Eqs. 40-41, mean stiffness) and the gravity load for speed v."""
+def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel:
+    """Assemble M, C, K (Eqs. 40-41, mean stiffness) and the gravity load for speed v.
+
+    ``form``: the weak form of the convective term (:func:`.elements.element_matrices`);
+    the solvers apply the boundary terms that belong to it from ``model.form``."""
     if not (np.isfinite(v) and v >= 0):
         raise ParameterError(f"v must be >= 0 [m/s], got {v!r}")
-    Me, Ce, Ke = element_matrices(track, v, mesh.Le)
+    Me, Ce, Ke = element_matrices(track, v, mesh.Le, form)
     ne = mesh.n_elements
-    model = FEModel(track, float(v), mesh, None, None, None, None)
+    model = FEModel(track, float(v), mesh, None, None, None, None, form)
     M = model._element_scatter(np.broadcast_to(Me, (ne, 4, 4)))
     C = model._element_scatter(np.broadcast_to(Ce, (ne, 4, 4)))
     K = model._element_scatter(np.broadcast_to(Ke, (ne, 4, 4)))

@@ -49,9 +49,17 @@ from ..dispersion import roots
 from ..params import ParameterError, Track
 
 __all__ = ["dynamic_stiffness", "localised_boundary", "localised_stiffness",
-           "reflection_matrix", "SIDES"]
+           "reflection_matrix", "SIDES", "FORMS", "check_form"]
 
 SIDES = ("behind", "front")
+#: weak forms of the convective term v D u^(3) (see :mod:`.elements`)
+FORMS = ("paper", "consistent")
+
+
+def check_form(form):
+    if form not in FORMS:
+        raise ParameterError(f"form must be one of {FORMS}, got {form!r}")
+    return form
 
 
 def _side(side):
@@ -83,22 +91,32 @@ def _from_T(T, EI, side):
     return EI * np.stack([-T[..., 1, :], T[..., 0, :]], -2)
 
 
-def dynamic_stiffness(track: Track, v, omega, side: str) -> np.ndarray:
+def dynamic_stiffness(track: Track, v, omega, side: str, form: str = "paper") -> np.ndarray:
     """Exact dynamic stiffness :math:`S(\\omega)` (complex, shape ``omega.shape + (2, 2)``)
     of the semi-infinite beam beyond the ``side`` end ("behind" = left, "front" = right)
-    acting on that end node's (u, theta)."""
+    acting on that end node's (u, theta).
+
+    ``form="consistent"`` (the convective term integrated by parts, :mod:`.elements`)
+    adds that term's end contribution :math:`\\pm vD\\,u''` to the u row, i.e.
+    :math:`\\pm vD\\,T_{1\\cdot}` (+ front, - behind)."""
     side = _side(side)
     out, _ = _exponents(track, v, omega, side)
-    return _from_T(_T(out), track.EI, side)
+    T = _T(out)
+    S = _from_T(T, track.EI, side)
+    if check_form(form) == "consistent":
+        S = S.copy()
+        S[..., 0, :] += (1.0 if side == "front" else -1.0) * v * track.D * T[..., 0, :]
+    return S
 
 
-def localised_boundary(track: Track, v: float, omega_e: float, side: str, mass: bool = False):
+def localised_boundary(track: Track, v: float, omega_e: float, side: str, mass: bool = False,
+                       form: str = "paper"):
     """Real ``(K_b, C_b, M_b)`` (each 2x2): the narrow-band boundary for the excitation
     frequency ``omega_e`` (> 0); see the module docstring for ``mass``."""
     if not (np.isfinite(omega_e) and omega_e > 0):
         raise ParameterError(f"excitation frequency omega_e must be > 0, got {omega_e!r}")
-    S0 = dynamic_stiffness(track, v, 0.0, side)
-    Se = dynamic_stiffness(track, v, omega_e, side)
+    S0 = dynamic_stiffness(track, v, 0.0, side, form)
+    Se = dynamic_stiffness(track, v, omega_e, side, form)
     Kb = S0.real
     Cb = -Se.imag / omega_e
     Mb = (Kb - Se.real) / omega_e ** 2 if mass else np.zeros_like(Kb)
@@ -111,13 +129,14 @@ def localised_stiffness(Kb, Cb, Mb, omega) -> np.ndarray:
     return Kb - 1j * om * Cb - om ** 2 * Mb
 
 
-def reflection_matrix(track: Track, v, omega, side: str, S_approx) -> np.ndarray:
+def reflection_matrix(track: Track, v, omega, side: str, S_approx, form: str = "paper") -> np.ndarray:
     """Reflection matrix R of a boundary that imposes ``S_approx`` instead of the exact
     :math:`S(\\omega)`: a field arriving at the end with outgoing wave amplitudes ``a``
     (at the boundary) comes back with incoming amplitudes ``R a``.  R = 0 for the exact
     dynamic stiffness; ``np.linalg.norm(R, 2, axis=(-2, -1))`` is the reflected
     fraction."""
     side = _side(side)
+    check_form(form)
     out, inc = _exponents(track, v, omega, side)
     EI = track.EI
     sgn = 1.0 if side == "front" else -1.0
@@ -125,6 +144,8 @@ def reflection_matrix(track: Track, v, omega, side: str, S_approx) -> np.ndarray
     def B(lam):
         P0 = np.stack([np.ones_like(lam), lam], -2)                  # (u, theta) per wave
         P1 = sgn * EI * np.stack([lam ** 3, -lam ** 2], -2)          # (±EI u''', ∓EI u'')
+        if form == "consistent":                                      # + (±vD u'', 0)
+            P1 = P1 + sgn * v * track.D * np.stack([lam ** 2, 0 * lam], -2)
         return P1 - S_approx @ P0
 
     return -np.linalg.solve(B(inc), B(out))

@@ -21,6 +21,21 @@ exactly as printed (only the bending term integrated by parts; the convective te
    \bar K_e = \int \bigl[N''^T EI N'' + N^T(\bar k N - \gamma v N' + (mv^2 - G)N''
    + vDN''')\bigr].
 
+The term :math:`vDN'''` is not conforming: a Hermite cubic field has a continuous
+slope but a curvature :math:`u''` that jumps at the nodes, so :math:`u'''` carries
+Dirac deltas there that the element-by-element integral of Eq. (41) misses.  The missing
+node terms make the FE solution converge only as :math:`L_e^2` (``form="paper"``).
+``form="consistent"`` integrates this one term by parts,
+
+.. math::
+
+   \int N^T vD\,u'''\,d\tilde x = -\int N'^T vD\,u''\,d\tilde x
+   + \bigl[N^T vD\,u''\bigr]_{\tilde x_b^-}^{\tilde x_b^+},
+
+whose element integrand needs only :math:`u''` (square-integrable) and whose end term
+joins the transparent boundary (:func:`trackvib.fem.boundary.dynamic_stiffness`); the
+FE solution then converges as :math:`L_e^4` (``tests/test_fem_elements.py``).
+
 All integrands are polynomials of degree <= 6, so 4-point Gauss-Legendre quadrature
 (exact to degree 7) integrates them exactly.  The stiffness variation (Eq. 41)
 :math:`\hat K_e = \int N^T \hat k N` is integrated either for the complex exponential
@@ -73,8 +88,10 @@ def _check_L(L):
     return float(L)
 
 
-def element_matrices(track: Track, v: float, L: float):
-    """``(M_e, C_e, K_e)``: the 4x4 element matrices of Eqs. (40)-(41) for speed ``v``.
+def element_matrices(track: Track, v: float, L: float, form: str = "paper"):
+    """``(M_e, C_e, K_e)``: the 4x4 element matrices of Eqs. (40)-(41) for speed ``v``
+    (``form``: the convective term as printed, ``"paper"``, or by parts,
+    ``"consistent"``; see the module docstring).
 
     ``K_e`` is the mean stiffness :math:`\\bar K_e` (with :math:`\\bar k`); rows are the
     virtual (weight) DOFs, columns the physical DOFs.
@@ -91,7 +108,12 @@ def element_matrices(track: Track, v: float, L: float):
     Me = m * integ(N0, N0)
     Ce = gam * integ(N0, N0) - 2 * m * v * integ(N0, N1) - D * integ(N0, N2)
     Ke = (EI * integ(N2, N2) + kbar * integ(N0, N0) - gam * v * integ(N0, N1)
-          + (m * v**2 - G) * integ(N0, N2) + v * D * integ(N0, N3))
+          + (m * v**2 - G) * integ(N0, N2))
+    from .boundary import check_form
+    if check_form(form) == "paper":
+        Ke = Ke + v * D * integ(N0, N3)
+    else:
+        Ke = Ke - v * D * integ(N1, N2)
     return Me, Ce, Ke
 
 

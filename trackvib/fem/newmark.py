@@ -83,7 +83,8 @@ def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
     return Rules(Le_max, dt_max, lam_f, lam_k, c, 2 * np.pi / we)
 
 
-def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None) -> FEModel:
+def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None,
+                  form: str = "paper") -> FEModel:
     """Mesh + assembly obeying :func:`rules` (``Le`` checked if given; ``domain`` =
     (behind, front) lengths, default :func:`~.assembly.default_domain`)."""
     r = rules(track, v, kappa)
@@ -97,7 +98,7 @@ def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None) ->
     xb, xf = default_domain(track, v) if domain is None else domain
     Le = r.stiffness_wavelength / math.ceil(r.stiffness_wavelength / Le - 1e-9) \
         if Le >= r.stiffness_wavelength / 64 else Le
-    return assemble(track, v, make_mesh(Le, xb, xf))
+    return assemble(track, v, make_mesh(Le, xb, xf), form)
 
 
 @dataclass
@@ -157,7 +158,8 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     dt = T / N
     we = kappa * v
     n = model.ndof
-    Kb, Cb, Mb = zip(*(localised_boundary(track, v, we, s) for s in ("behind", "front")))
+    Kb, Cb, Mb = zip(*(localised_boundary(track, v, we, s, form=model.form)
+                       for s in ("behind", "front")))
     M = (model.M + model.boundary_matrix(*Mb)).tocsr()
     C = (model.C + model.boundary_matrix(*Cb)).tocsr()
     K = (model.K + model.boundary_matrix(*Kb)).tocsr()

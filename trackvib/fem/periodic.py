@@ -26,19 +26,20 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.linalg import lapack
 
 from ..params import ParameterError
 from .assembly import FEModel
 from .boundary import dynamic_stiffness
 
 __all__ = ["system_matrix", "quasi_static", "first_order", "harmonic_balance",
-           "PeriodicResponse"]
+           "PeriodicResponse", "SOLVERS"]
 
 
 def _boundary(model: FEModel, omega):
     tr, v = model.track, model.v
-    return model.boundary_matrix(dynamic_stiffness(tr, v, omega, "behind"),
-                                 dynamic_stiffness(tr, v, omega, "front"))
+    return model.boundary_matrix(dynamic_stiffness(tr, v, omega, "behind", model.form),
+                                 dynamic_stiffness(tr, v, omega, "front", model.form))
 
 
 def system_matrix(model: FEModel, omega: float) -> sp.csc_matrix:
@@ -89,15 +90,28 @@ class PeriodicResponse:
     """Harmonics ``a[h]`` (h = -H..H, row h + H) of the stationary response and the
     rms of z - zbar and u(0) - ubar(0) over one period."""
 
-    def __init__(self, model, kappa, A, a, abar):
+    def __init__(self, model, kappa, A, a, abar, dev0=None):
         self.model, self.kappa, self.A = model, kappa, A
         self.a, self.abar = a, abar
         self.H = (a.shape[0] - 1) // 2
+        # a_0 - abar, when the solver computed it directly (no cancellation for small A)
+        self.dev0 = a[self.H] - abar if dev0 is None else dev0
 
     def _ms(self, i):
         c = self.a[:, i].copy()
-        c[self.H] -= self.abar[i]
+        c[self.H] = self.dev0[i]
         return float(np.sum(np.abs(c) ** 2))
+
+    def mean_square_by_harmonic(self, i) -> np.ndarray:
+        """Mean square of DOF ``i`` (deviation from the quasi-static state) carried by each
+        harmonic h = 0..H of the excitation frequency: :math:`|a_0 - \\bar a|^2` and
+        :math:`2|a_h|^2` (h >= 1; a real signal's cosine of amplitude :math:`2|a_h|`).
+        Sums to the mean square."""
+        H = self.H
+        ms = np.empty(H + 1)
+        ms[0] = abs(self.dev0[i]) ** 2
+        ms[1:] = 2.0 * np.abs(self.a[H + 1:, i]) ** 2
+        return ms
 
     @property
     def rms_z(self) -> float:
@@ -114,20 +128,146 @@ class PeriodicResponse:
         return np.real(np.exp(-1j * w * np.outer(np.asarray(t), h)) @ self.a[:, i])
 
 
-def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-10,
-                     Hmax=40, real: bool = False) -> PeriodicResponse:
+SOLVERS = ("banded", "complex", "real")
+
+
+def _vehicle_condensation(track, om):
+    r"""The vehicle DOF eliminated per harmonic: with :math:`d = k_0 - i\omega c_0 -
+    \omega^2 m_0` and :math:`e = -(k_0 - i\omega c_0)` the vehicle row gives
+    :math:`z = (F_z\delta_{h0} - e\,u_0)/d`, so the contact node's u row gains :math:`-e^2/d`
+    on its diagonal and :math:`-e F_z/d` on its right-hand side."""
+    d = track.k0 - 1j * om * track.c0 - om ** 2 * track.m0
+    e = -(track.k0 - 1j * om * track.c0)
+    return d, e
+
+
+def _band_pattern(model: FEModel, kappa: float) -> dict:
+    """Sparsity pattern of the beam DOFs (vehicle DOF removed) shared by K, C, M and
+    :math:`G_-`, with each matrix's values aligned to it (cached on the model)."""
+    key = ("band_pattern", float(kappa))
+    if key in model._ref:
+        return model._ref[key]
+    n, iz = model.ndof, model.mesh.iz
+    keep = np.delete(np.arange(n), iz)
+    G = model.gram_exponential(kappa)
+    mats = [X.tocsr()[keep][:, keep].tocoo() for X in (model.K, model.C, model.M, G)]
+    nb = n - 1
+    keys = np.unique(np.concatenate([m.row.astype(np.int64) * nb + m.col for m in mats]))
+    vals = []
+    for m in mats:
+        out = np.zeros(keys.size, dtype=m.data.dtype)
+        np.add.at(out, np.searchsorted(keys, m.row.astype(np.int64) * nb + m.col), m.data)
+        vals.append(out)
+    beam = lambda i: i - (i > iz)                       # global DOF -> beam DOF index
+    bpos = []
+    for side in ("behind", "front"):
+        d = beam(model.mesh.boundary_dofs(side))
+        bpos.append(np.searchsorted(keys, (d[:, None] * nb + d[None, :]).ravel()))
+    iu = beam(model.mesh.iu0)
+    pat = dict(row=keys // nb, col=keys % nb, K=vals[0], C=vals[1], M=vals[2], G=vals[3],
+               bpos=np.concatenate(bpos), ipos=int(np.searchsorted(keys, iu * nb + iu)),
+               iu=iu, keep=keep, n=nb, bw=int(np.max(np.abs(keys // nb - keys % nb))))
+    model._ref[key] = pat
+    return pat
+
+
+def _solve_banded(model: FEModel, kappa: float, A: float, H: int, S: np.ndarray,
+                  abar: np.ndarray):
+    r"""The real form of the harmonic-balance system (unknowns :math:`a_0` and
+    :math:`\mathrm{Re}\,a_h, \mathrm{Im}\,a_h`, h = 1..H) with the vehicle DOF condensed
+    and the unknowns interleaved DOF by DOF, so the matrix is banded with half-bandwidth
+    :math:`3(2H+1) + 3` (beam DOFs couple three apart, harmonic blocks three apart),
+    solved by LAPACK ``dgbsv``.
+
+    The unknowns are the deviations :math:`b_h = a_h - \bar a\,\delta_{h0}` (``abar`` solves
+    the h = 0 equation at A = 0), so the right-hand side is :math:`-K_\mp\bar a` at
+    h = ±1 and zero elsewhere, and a small A loses no digits to cancellation.
+    ``S`` holds the exact boundary blocks for h = 0..H, shape (H + 1, 8).
+    Returns the deviations, shape (2H + 1, ndof), or None at a vehicle resonance."""
+    tr, w = model.track, kappa * model.v
+    pat = _band_pattern(model, kappa)
+    nd, nb = pat["n"], 2 * H + 1
+    Kr = 0.5 * tr.kbar * A * pat["G"].real
+    Ki = 0.5 * tr.kbar * A * pat["G"].imag
+    om = w * np.arange(H + 1)
+    d, e = _vehicle_condensation(tr, om)
+    if np.any(np.abs(d) < 1e-9 * tr.k0):
+        return None                                     # vehicle resonance: not condensable
+    cveh = -e ** 2 / d
+    ent = []                                            # (block row, block col, values)
+    for h in range(H + 1):
+        Ar = pat["K"] - om[h] ** 2 * pat["M"]
+        Ai = -om[h] * pat["C"]
+        np.add.at(Ar, pat["bpos"], S[h].real)
+        np.add.at(Ai, pat["bpos"], S[h].imag)
+        Ar[pat["ipos"]] += cveh[h].real
+        Ai[pat["ipos"]] += cveh[h].imag
+        if h == 0:
+            ent.append((0, 0, Ar))                      # A_0 real (S(0) and cveh[0] are real)
+            if H >= 1:
+                ent += [(0, 1, 2 * Kr), (0, 2, 2 * Ki)]  # K_- conj(a_1) + K_+ a_1 = 2 Re(K_+ a_1)
+            continue
+        ip, iq = 2 * h - 1, 2 * h
+        ent += [(ip, ip, Ar), (ip, iq, -Ai), (iq, ip, Ai), (iq, iq, Ar)]
+        if h == 1:
+            ent += [(ip, 0, Kr), (iq, 0, Ki)]            # K_- a_0
+        else:
+            ent += [(ip, ip - 2, Kr), (ip, iq - 2, -Ki), (iq, ip - 2, Ki), (iq, iq - 2, Kr)]
+        if h < H:                                       # K_+ a_{h+1}, K_+ = conj K_-
+            ent += [(ip, ip + 2, Kr), (ip, iq + 2, Ki), (iq, ip + 2, -Ki), (iq, iq + 2, Kr)]
+    kl = ku = pat["bw"] * nb + max(abs(br - bc) for br, bc, _ in ent)
+    N = nd * nb
+    ab = np.zeros((2 * kl + ku + 1, N))
+    flat = ab.reshape(-1)
+    r, c = pat["row"], pat["col"]
+    for br, bc, val in ent:
+        col = c * nb + bc
+        flat[(kl + ku + r * nb + br - col) * N + col] = val
+    rhs = np.zeros(N)
+    if H >= 1:                                          # -K_- abar at h = 1 (Re, Im)
+        ab_beam = abar[pat["keep"]]
+        rhs[1::nb] = -np.bincount(r, Kr * ab_beam[c], minlength=nd)
+        rhs[2::nb] = -np.bincount(r, Ki * ab_beam[c], minlength=nd)
+    _, _, x, info = lapack.dgbsv(kl, ku, ab, rhs, overwrite_ab=True, overwrite_b=True)
+    if info != 0:
+        raise ParameterError(f"the harmonic-balance system is singular (LAPACK info {info}; "
+                             f"kappa = {kappa:g}, A = {A:g})")
+    x = x.reshape(nd, nb)
+    beam = np.empty((H + 1, nd), complex)
+    beam[0] = x[:, 0]
+    beam[1:] = (x[:, 1::2] + 1j * x[:, 2::2]).T
+    a = np.empty((nb, model.ndof), complex)
+    full = np.empty((H + 1, model.ndof), complex)
+    full[:, pat["keep"]] = beam
+    u0 = beam[:, pat["iu"]]
+    full[:, model.mesh.iz] = -e * u0 / d              # vehicle row, no load on deviations
+    a[H:] = full
+    a[:H] = full[:0:-1].conj()
+    return a
+
+
+def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
+                     Hmax=40, solver: str = "banded", real=None) -> PeriodicResponse:
     """Stationary response to :math:`k = \\bar k(1 + A\\cos\\kappa x)` by harmonic balance.
 
-    ``H`` fixed, or (None) chosen adaptively: after a first solve the decay of the
-    outermost harmonics predicts the H at which the harmonics |h| = H carry less than
-    ``tol`` of the mean square of both z and u(0); H is raised until that holds (error if
-    ``Hmax`` is reached).
+    ``H`` fixed, or (None) chosen adaptively: after a solve, the decay of the outermost
+    harmonics predicts the H at which the pair h = +-H carries less than ``tol`` of the mean
+    square (:meth:`PeriodicResponse.mean_square_by_harmonic`) of both z and u(0); H is
+    raised until that holds (error if ``Hmax`` is reached).  The truncation then changes the rms by a fraction of ``tol`` (about a
+    quarter of the last harmonic's share in the cases tested; the default 1e-8 is 100
+    times below the 1e-6 the issue asks for; ``tests/test_fem_periodic.py`` checks the rms
+    against H + 4 to 1e-7).
 
-    ``real=False`` (default) solves the complex system for h = -H..H as written;
-    ``real=True`` solves for :math:`a_0` and :math:`(\\mathrm{Re}\\,a_h, \\mathrm{Im}\\,a_h)`,
-    h = 1..H, using :math:`a_{-h} = a_h^*` (a real system of the same size and about the
-    same cost; an independent route, the tests check that both agree).
+    ``solver``: ``"banded"`` (default) -- the real form with the vehicle condensed, banded
+    LAPACK (:func:`_solve_banded`); ``"complex"`` -- the complex system for h = -H..H as
+    written, sparse LU; ``"real"`` -- the real form with the vehicle DOF kept, sparse LU.
+    The three are algebraically equivalent; the tests check they agree (``real=True``/
+    ``False`` are the old names of ``"real"``/``"complex"``).
     """
+    if real is not None:
+        solver = "real" if real else "complex"
+    if solver not in SOLVERS:
+        raise ParameterError(f"solver must be one of {SOLVERS}, got {solver!r}")
     if not (np.isfinite(A) and 0 <= A < 1):
         raise ParameterError(f"amplitude A must satisfy 0 <= A < 1 (else the foundation "
                              f"stiffness kbar(1 + A cos) becomes non-positive), got {A!r}")
@@ -197,21 +337,37 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-10,
             a[H + h], a[H - h] = ah, ah.conj()
         return a
 
-    solve = solve_real if real else solve_complex
+    def solve_banded(H):
+        om = w * np.arange(H + 1)
+        S = np.concatenate([dynamic_stiffness(model.track, model.v, om, side,
+                                              model.form).reshape(H + 1, 4)
+                            for side in ("behind", "front")], axis=1)
+        b = _solve_banded(model, kappa, A, H, S, abar)
+        if b is None:
+            return solve_complex(H), None
+        a = b.copy()
+        a[H] = a[H] + abar
+        return a, b[H]
+
+    solve = {"banded": solve_banded, "real": lambda H: (solve_real(H), None),
+             "complex": lambda H: (solve_complex(H), None)}[solver]
     if H is not None:
-        return PeriodicResponse(model, kappa, A, solve(int(H)), abar)
-    H = 2 if A < 0.05 else (4 if A < 0.2 else 6)
+        a, dev0 = solve(int(H))
+        return PeriodicResponse(model, kappa, A, a, abar, dev0)
+    H = 3 if A < 0.05 else (4 if A < 0.2 else 6)
     idx = (model.mesh.iz, model.mesh.iu0)
     while True:
-        a = solve(H)
-        r = PeriodicResponse(model, kappa, A, a, abar)
+        a, dev0 = solve(H)
+        r = PeriodicResponse(model, kappa, A, a, abar, dev0)
         need = H
         for i in idx:
             ms = max(r._ms(i), 1e-300)
-            e = np.abs(a[H:, i]) ** 2                   # |a_h|^2, h = 0..H
+            e = 2.0 * np.abs(a[H:, i]) ** 2             # share of the pair +-h, h = 0..H
             if e[H] > tol * ms:
-                # geometric decay of the last two harmonics predicts where tol is met
-                rho = e[H] / e[H - 1] if e[H - 1] > 0 else 0.5
+                # geometric decay over the last (up to four) harmonics predicts where tol
+                # is met; the decay need not be monotonic from one harmonic to the next
+                k = min(4, H)
+                rho = (e[H] / e[H - k]) ** (1.0 / k) if e[H - k] > 0 else 0.5
                 rho = min(max(rho, 1e-6), 0.9)
                 need = max(need, H + int(np.ceil(np.log(tol * ms / e[H]) / np.log(rho))) + 1)
         if need == H or A == 0:
@@ -220,4 +376,4 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-10,
             raise ParameterError(f"harmonic balance did not converge with H = {Hmax} harmonics "
                                  f"(A = {A:g}, kappa = {kappa:g}); the response is not periodic "
                                  f"or A is too large")
-        H = min(need, Hmax)
+        H = min(need, 2 * H, Hmax)          # at most doubling: a poor estimate costs little
