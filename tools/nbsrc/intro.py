@@ -28,8 +28,9 @@ The paper does three things, and so does this book:
    {doc}`which_parameters`).
 
 Beyond the paper, the book solves the periodic stationary state exactly instead of integrating through
-transients, and checks the P-SAM against a true Monte Carlo simulation of the random track
-({doc}`montecarlo`). The {doc}`report` lists every figure, table and claim with a verdict, and
+transients, with a consistent form of the FE convective term that converges as $L_e^4$ instead of
+$L_e^2$ ({doc}`periodic`), and checks the P-SAM against a true Monte Carlo simulation of the random
+track ({doc}`montecarlo`). The {doc}`report` lists every figure, table and claim with a verdict, and
 {doc}`try_it_yourself` shows how to run everything with your own track.
 
 The printed paper leaves several questions open: a parameter set that does not give the critical
