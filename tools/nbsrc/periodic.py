@@ -37,9 +37,12 @@ with $F$ the vehicle's weight on its DOF. One harmonic of the stiffness variatio
 $\hat k = \bar k A\cos\kappa(\tilde x + vt)$, is the sum of two complex exponentials, so
 
 $$
+\begin{gathered}
 \hat K(t) = \int N^T\hat k\,N\,d\tilde x = K_-e^{-i\omega t} + K_+e^{i\omega t},\qquad
-\omega = \kappa v,\qquad K_\mp = \tfrac12\bar kA\,G_\mp,\qquad
+\omega = \kappa v,\\
+K_\mp = \tfrac12\bar kA\,G_\mp,\qquad
 G_\mp = \int N^TN\,e^{\mp i\kappa\tilde x}\,d\tilde x ,
+\end{gathered}
 $$ (eq-per-khat)
 
 where the integrals run over the FE domain (outside it the support stiffness is the constant
@@ -59,8 +62,10 @@ $\hat K(t)a(t)$ moves each harmonic to its two neighbours and nowhere else. Coll
 coefficients of $e^{-ih\omega t}$ therefore gives a block-tridiagonal system,
 
 $$
-\mathcal A(h\omega)\,a_h + K_-\,a_{h-1} + K_+\,a_{h+1} = F\,\delta_{h0},\qquad h = -H,\dots,H,
-\qquad a_{\pm(H+1)} = 0,
+\begin{gathered}
+\mathcal A(h\omega)\,a_h + K_-\,a_{h-1} + K_+\,a_{h+1} = F\,\delta_{h0},\\
+h = -H,\dots,H,\qquad a_{\pm(H+1)} = 0,
+\end{gathered}
 $$ (eq-per-hb)
 
 $$
@@ -96,9 +101,10 @@ $$
 &\begin{bmatrix} A_r & -A_i\\ A_i & A_r\end{bmatrix}\!\begin{bmatrix} p_h\\ q_h\end{bmatrix}
 + \begin{bmatrix} K_r & -K_i\\ K_i & K_r\end{bmatrix}\!\begin{bmatrix} p_{h-1}\\ q_{h-1}\end{bmatrix}
 + \begin{bmatrix} K_r & K_i\\ -K_i & K_r\end{bmatrix}\!\begin{bmatrix} p_{h+1}\\ q_{h+1}\end{bmatrix} = 0,
-\qquad p_0 = a_0,\ q_0 = 0 .
 \end{aligned}
 $$ (eq-per-real)
+
+with $p_0 = a_0$, $q_0 = 0$ in the equation for $h = 1$.
 
 This is a real system with $(2H+1)$ unknowns per DOF, half the size of the complex system
 {eq}`eq-per-hb` for $h = -H,\dots,H$.
