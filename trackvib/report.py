@@ -60,7 +60,8 @@ def table_rows(ez, eu) -> list[dict]:
             if v == 100.0:
                 ratio = float(np.mean(printed_t[i, 1:] / ours_t[i, 1:]))
                 why = (f"the paper's errors are {ratio:.2f} times ours at every V >= 0.1; neither the "
-                       "amplitude reading nor the candidate parameters nor the paper's mesh explain it")
+                       "amplitude reading nor the candidate parameters nor the paper's mesh nor other "
+                       "damping ratios explain it")
             elif v == 93.0:
                 why = ("the paper is offset already at V = 0.01, where its own discretisation "
                        "error shows (our V = 0.01 errors are ~0.01 %)")
