@@ -13,8 +13,9 @@ import pytest
 import trackvib as tv
 from trackvib.fem.assembly import assemble, default_domain, make_mesh
 from trackvib.fem.boundary import dynamic_stiffness, reflection_matrix
-from trackvib.fem.periodic import first_order, harmonic_balance, quasi_static, system_matrix
-from trackvib.psam import accurate_element_length, first_order_frf, periodic_model, single_harmonic
+from trackvib.fem.periodic import harmonic_balance, quasi_static, system_matrix
+from trackvib.psam import (accurate_element_length, first_order_mesh_error, periodic_model,
+                           single_harmonic)
 
 TRACK = tv.preset("verification")
 
@@ -142,14 +143,10 @@ def test_consistent_boundary_is_reflection_free(side):
 def test_weak_forms_converge_at_second_and_fourth_order():
     """Eq. (41)'s v D N''' misses the curvature jumps at the nodes: Le^2.  By parts: Le^4."""
     v, kappa = 100.0, 0.2
-    hz, _ = first_order_frf(TRACK, v, kappa * v)
     Le0 = accurate_element_length(TRACK, v, kappa)
     order = {}
     for form in ("paper", "consistent"):
-        e = []
-        for Le in (2 * Le0, Le0):
-            model = periodic_model(TRACK, v, kappa, Le=Le, form=form)
-            e.append(abs(abs(first_order(model, kappa)[model.mesh.iz]) / abs(hz) - 1))
+        e = [first_order_mesh_error(TRACK, v, kappa, Le, form) for Le in (2 * Le0, Le0)]
         order[form] = math.log2(e[0] / e[1])
     assert 1.8 < order["paper"] < 2.2
     assert order["consistent"] > 3.5

@@ -51,7 +51,7 @@ from .fem.boundary import FORMS
 
 __all__ = ["accurate_element_length", "single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "sigma_grid", "SigmaResult",
            "ADOPTED_CONVENTION", "DEFAULT_FORM", "FORMS",
-           "periodic_model", "METHODS", "CONVENTIONS", "first_order_frf"]
+           "periodic_model", "first_order_mesh_error", "METHODS", "CONVENTIONS", "first_order_frf"]
 
 METHODS = ("periodic", "newmark")
 MESHES = ("accurate", "fine", "paper")
@@ -138,6 +138,18 @@ def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, t
             f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m")
     xb, xf = default_domain(track, v, tol) if domain is None else domain
     return assemble(track, v, make_mesh(Le, xb, xf), form)
+
+
+def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
+                           form: str = DEFAULT_FORM, tol: float = 1e-6) -> float:
+    """Discretisation error of the FE first-order response on a mesh of element length
+    ``Le``: :math:`|H_{ZK}^{FE}(\\kappa v)/H_{ZK}(\\kappa v) - 1|` against the closed form
+    (:func:`first_order_frf`), with the domain of :func:`periodic_model` (``tol``) and the
+    weak form ``form``.  Used to measure the convergence orders of the two forms."""
+    from .fem.periodic import first_order
+    model = periodic_model(track, v, kappa, Le=Le, tol=tol, form=form)
+    hz = first_order_frf(track, v, kappa * v)[0]
+    return float(abs(first_order(model, kappa)[model.mesh.iz] / hz - 1))
 
 
 def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str = "periodic",

@@ -224,16 +224,11 @@ def fig8_rows(track, v=50.0, kappa=0.2) -> list[dict]:
 def fem_form_rows(track, v=100.0, kappa=0.2) -> list[dict]:
     """Eq. (41) as printed: the order of convergence of the first-order FE response with
     the convective term v D N''' integrated element by element, and by parts."""
-    from .fem.periodic import first_order
-    from .psam import accurate_element_length, first_order_frf, periodic_model
-    hz = abs(first_order_frf(track, v, kappa * v)[0])
+    from .psam import accurate_element_length, first_order_mesh_error
     Le0 = accurate_element_length(track, v, kappa)
     out = {}
     for form in ("paper", "consistent"):
-        e = []
-        for Le in (2 * Le0, Le0):
-            model = periodic_model(track, v, kappa, Le=Le, form=form)
-            e.append(abs(abs(first_order(model, kappa)[model.mesh.iz]) / hz - 1))
+        e = [first_order_mesh_error(track, v, kappa, Le, form) for Le in (2 * Le0, Le0)]
         out[form] = (np.log2(e[0] / e[1]), e[1])
     (p, ep), (q, eq) = out["paper"], out["consistent"]
     return [_row("Eq. (41): element matrices with the convective term v D N''' integrated "

@@ -180,9 +180,9 @@ from IPython.display import display
 import trackvib as tv
 from trackvib import paper
 from trackvib.fem.newmark import rules
-from trackvib.fem.periodic import harmonic_balance, first_order, SOLVERS
-from trackvib.psam import (periodic_model, single_harmonic, accurate_element_length, first_order_frf,
-                           amplitude_for, ADOPTED_CONVENTION)
+from trackvib.fem.periodic import harmonic_balance, SOLVERS
+from trackvib.psam import (periodic_model, single_harmonic, accurate_element_length,
+                           first_order_mesh_error, amplitude_for, ADOPTED_CONVENTION)
 from trackvib.results import table_grid
 
 track, field = tv.preset("verification"), tv.preset_field("verification")
@@ -297,11 +297,8 @@ closed form shows the difference:
 v, kap = 100.0, 0.2
 L0, Lmax = accurate_element_length(track, v, kap), rules(track, v, kap).Le_max
 Les = np.minimum(L0 * np.array([4.0, 2.0, 1.0, 0.5, 0.25]), Lmax)
-hz = first_order_frf(track, v, kap * v)[0]
-err = {}
-for f in ("paper", "consistent"):
-    models = [periodic_model(track, v, kap, Le=Le, form=f, tol=1e-9) for Le in Les]
-    err[f] = np.array([abs(first_order(m, kap)[m.mesh.iz] / hz - 1) for m in models])
+err = {f: np.array([first_order_mesh_error(track, v, kap, Le, form=f, tol=1e-9) for Le in Les])
+       for f in ("paper", "consistent")}
 order = {f: np.log(e[:-1] / e[1:]) / np.log(Les[:-1] / Les[1:]) for f, e in err.items()}
 print(f"v = {v:g} m/s, kappa = {kap:g} rad/m: accurate Le = {L0:.4f} m, largest Le of the paper's rules {Lmax:.4f} m")
 print(f"{'Le [m]':>8}{'|H_ZK,FE / H_ZK - 1|':>34}{'observed order':>30}")
