@@ -114,8 +114,8 @@ def test_harmonic_balance_real_and_complex_forms_agree():
     from trackvib.fem.periodic import harmonic_balance
     track = tv.preset("verification")
     model = assemble(track, 60.0, make_mesh(0.4, 40.0, 30.0))
-    r1 = harmonic_balance(model, 0.3, 0.4, H=6, real=False)
-    r2 = harmonic_balance(model, 0.3, 0.4, H=6, real=True)
+    r1 = harmonic_balance(model, 0.3, 0.4, H=6, solver="complex")
+    r2 = harmonic_balance(model, 0.3, 0.4, H=6, solver="real")
     assert np.allclose(r1.a, r2.a, rtol=1e-9, atol=1e-9 * np.abs(r1.a).max())
     # a real response: a_{-h} = conj(a_h)
     assert np.allclose(r1.a[::-1], r1.a.conj(), atol=1e-9 * np.abs(r1.a).max())

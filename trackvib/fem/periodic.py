@@ -247,7 +247,7 @@ def _solve_banded(model: FEModel, kappa: float, A: float, H: int, S: np.ndarray,
 
 
 def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
-                     Hmax=40, solver: str = "banded", real=None) -> PeriodicResponse:
+                     Hmax=40, solver: str = "banded") -> PeriodicResponse:
     """Stationary response to :math:`k = \\bar k(1 + A\\cos\\kappa x)` by harmonic balance.
 
     ``H`` fixed, or (None) chosen adaptively: after a solve, the decay of the outermost
@@ -261,11 +261,8 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
     ``solver``: ``"banded"`` (default) -- the real form with the vehicle condensed, banded
     LAPACK (:func:`_solve_banded`); ``"complex"`` -- the complex system for h = -H..H as
     written, sparse LU; ``"real"`` -- the real form with the vehicle DOF kept, sparse LU.
-    The three are algebraically equivalent; the tests check they agree (``real=True``/
-    ``False`` are the old names of ``"real"``/``"complex"``).
+    The three are algebraically equivalent; the tests check they agree.
     """
-    if real is not None:
-        solver = "real" if real else "complex"
     if solver not in SOLVERS:
         raise ParameterError(f"solver must be one of {SOLVERS}, got {solver!r}")
     if not (np.isfinite(A) and 0 <= A < 1):
