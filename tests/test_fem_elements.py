@@ -114,3 +114,14 @@ def test_linearly_interpolated_field_converges_to_analytic_cosine():
         errs.append(np.abs(lin - exact).max() / np.abs(exact).max())
     assert errs[0] < (2 * np.pi / 10) ** 2 / 8      # interpolation bound (kappa h)^2 / 8
     assert errs[1] < errs[0] / 3.5 and errs[2] < errs[1] / 3.5
+
+
+@pytest.mark.parametrize("n_sub", [2, 3, 5])
+def test_linear_gram_sub_intervals(n_sub):
+    """linear_gram(L, n): the hat functions sum to one (so the Gram matrices sum to the mass
+    Gram matrix) and a field linear on the element is reproduced by its sub-point values."""
+    g = linear_gram(L_E, n_sub)
+    assert g.shape == (n_sub + 1, 4, 4)
+    assert np.allclose(g.sum(0), mass_gram(L_E), rtol=1e-13)
+    xs = np.linspace(0.0, 1.0, n_sub + 1)        # k = x / L at the sub-points
+    assert np.allclose(np.einsum("s,sij->ij", xs, g), linear_gram(L_E, 1)[1], rtol=1e-12)

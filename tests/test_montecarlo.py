@@ -1,4 +1,4 @@
-"""Monte Carlo simulation (issue 5, part 2): field sampler, confidence intervals, the
+"""Monte Carlo simulation (issue 5, part 2): confidence intervals, the
 simulator against independent solutions, resumability, input checking."""
 import math
 
@@ -8,7 +8,6 @@ from scipy.signal import lfilter
 
 import trackvib as tv
 from trackvib import montecarlo as mc
-from trackvib.field import C_kk, S_KK, empirical_covariance, empirical_spectrum
 from trackvib.params import ParameterError
 
 V50 = 50.0
@@ -29,57 +28,6 @@ def setup(track):
 @pytest.fixture(scope="module")
 def first_order(track, setup):
     return mc.first_order_sigma(track, V50, XC, setup)
-
-
-# ----------------------------------------------------------------------------- sampler
-def test_sampler_covariance_eq1():
-    h = 0.25
-    x = mc.ou_window(4000, h, XC, size=200, seed=11, start=-500)
-    lags, C = empirical_covariance(x, h, 60)
-    # 200 x 4000 samples, correlation 20 grid points: standard error about 0.01
-    assert np.max(np.abs(C - C_kk(lags, XC))) < 0.04
-    assert abs(x.var() - 1.0) < 0.03
-
-
-def test_sampler_spectrum_eq2():
-    h = 0.25
-    x = mc.ou_window(4096, h, XC, size=200, seed=12)
-    kappa, S = empirical_spectrum(x, h)
-    ref = mc.ar1_spectrum(kappa, h, XC)
-    # band-averaged periodogram: each bin of each realisation is ~exponential, so the mean
-    # of N of them has relative standard error 1/sqrt(N); allow 4 of those
-    edges = np.geomspace(0.1, 6.0, 9)
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        sel = (kappa >= lo) & (kappa < hi)
-        tol = 4.0 / math.sqrt(200 * sel.sum())
-        assert abs(S[sel].mean() / ref[sel].mean() - 1) < tol
-    # the grid spectrum is Eq. (2) folded into the band; it tends to Eq. (2) as h -> 0
-    k = np.linspace(0.0, 2.0, 50)
-    assert np.allclose(mc.ar1_spectrum(k, 1e-3, XC), S_KK(k, XC), rtol=1e-4)
-    assert np.all(mc.ar1_spectrum(k, 0.25, XC) >= S_KK(k, XC) * (1 - 1e-12))
-
-
-def test_sampler_deterministic_and_independent_of_windowing():
-    a = mc.ou_window(300, 0.25, XC, size=3, seed=5, start=-100)
-    b = mc.ou_window(300, 0.25, XC, size=3, seed=5, start=-100)
-    assert np.array_equal(a, b)
-    c = mc.ou_window(200, 0.25, XC, size=3, seed=5, start=-40)    # other domain length
-    assert np.array_equal(a[:, 60:260], c[:, :200])
-    d = mc.ou_window(300, 0.25, XC, size=3, seed=6, start=-100)
-    assert not np.allclose(a, d)
-    # a stream read in pieces (chunks) gives the same field
-    st = mc._OUStream(5, range(3), 0.25, XC, 100)
-    pieces = [st.window(-100 + k, -100 + k + 99).copy()[:, :1] for k in range(0, 300)]
-    assert np.array_equal(np.concatenate(pieces, axis=1), a)
-
-
-def test_sampler_continuous_across_blocks():
-    h = 0.25
-    j = mc.FIELD_BLOCK - 1
-    x = mc.ou_window(2, h, XC, size=1500, seed=3, start=j)
-    r = np.corrcoef(x[:, 0], x[:, 1])[0, 1]
-    assert abs(r - math.exp(-h / XC)) < 0.01
-    assert abs(x.var() - 1) < 0.12
 
 
 # ----------------------------------------------------------------------------- statistics

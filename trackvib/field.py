@@ -15,17 +15,23 @@ Seen from the vehicle the wavenumber :math:`\kappa` appears as the frequency
 :math:`\int\tilde S_{KK}\,d\omega = \sigma_k^2`); the paper's Eq. (30) is printed without the
 1/v (``reading="as-printed"``, :math:`\int\tilde S_{KK}\,d\omega = v\sigma_k^2`).
 
-The sampler is exact on a uniform grid: the OU field is a first-order autoregression,
-:math:`\hat k_{j+1} = \rho\hat k_j + \sigma_k\sqrt{1-\rho^2}\,\epsilon_j`,
-:math:`\rho = e^{-\Delta x/x_c}`, started from the stationary distribution.
+The sampler (:class:`OUStream`) is exact on a uniform grid: the OU field is a first-order
+autoregression, :math:`\hat k_{j+1} = \rho\hat k_j + \sigma_k\sqrt{1-\rho^2}\,\epsilon_j`,
+:math:`\rho = e^{-\Delta x/x_c}`, started from the stationary distribution.  :func:`sample_ou`
+draws its innovations from one generator; :func:`ou_window` is the position-indexed field of
+the Monte Carlo simulation, and :func:`ar1_spectrum` the spectrum of the sampled field.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from scipy.signal import lfilter
 
 from .params import ParameterError, check_positive
 
-__all__ = ["C_kk", "S_KK", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou",
+__all__ = ["C_kk", "S_KK", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou", "OUStream",
+           "SeededInnovations", "ou_window", "ar1_spectrum", "FIELD_BLOCK",
            "empirical_covariance", "empirical_spectrum"]
 
 SPECTRUM_READINGS = ("consistent", "as-printed")
@@ -74,8 +80,10 @@ def S_KK_moving(omega, v, xc, sigma_k=1.0, reading="consistent"):
 def sample_ou(n, dx, xc, sigma_k=1.0, size=None, seed=None):
     r"""Samples of the OU field on the grid :math:`x_j = j\Delta x`, j = 0..n-1.
 
-    Exact (no discretisation error): an AR(1) recursion with :math:`\rho = e^{-\Delta x/x_c}`
-    started from :math:`N(0,\sigma_k^2)`.
+    Exact (no discretisation error): the AR(1) recursion of :class:`OUStream` with
+    :math:`\rho = e^{-\Delta x/x_c}` started from :math:`N(0,\sigma_k^2)`, its innovations
+    drawn from one generator (:func:`ou_window` gives the position-indexed field of the
+    Monte Carlo simulation instead).
 
     Parameters
     ----------
@@ -98,16 +106,119 @@ def sample_ou(n, dx, xc, sigma_k=1.0, size=None, seed=None):
     sigma_k = check_positive("sigma_k", sigma_k)
     rng = np.random.default_rng(seed)
     m = 1 if size is None else int(size)
-    rho = np.exp(-dx / xc)
     eps = rng.standard_normal((m, n))
-    out = np.empty((m, n))
-    out[:, 0] = sigma_k * eps[:, 0]
-    innov = sigma_k * np.sqrt(-np.expm1(-2 * dx / xc)) * eps[:, 1:]
-    # the recursion k_j = rho k_{j-1} + e_j as a linear filter (vectorised)
-    from scipy.signal import lfilter
-    zi = rho * out[:, :1]
-    out[:, 1:] = lfilter([1.0], [1.0, -rho], innov, axis=1, zi=zi)[0]
+    # row r, forward stream: eps[r, 0] starts the field, eps[r, j] drives step j
+    out = OUStream(lambda r, direction, j0, j1: eps[r, j0:j1], range(m), dx, xc, 0,
+                   sigma=sigma_k).window(0, n - 1)
     return out[0] if size is None else out
+
+
+# ------------------------------------------------------------------ the simulation's field
+#: forward / backward field innovations come in blocks of this many grid points, each from
+#: its own seeded generator (so the field does not depend on the chunking or domain size)
+FIELD_BLOCK = 1 << 12
+
+
+def ar1_spectrum(kappa, h, xc, sigma_k=1.0):
+    r"""Two-sided spectrum of the OU field *sampled* on a grid of spacing h (AR(1)),
+    :math:`S_h(\kappa) = \frac{h}{2\pi}\frac{\sigma_k^2(1-\rho^2)}{1-2\rho\cos\kappa h+\rho^2}`,
+    :math:`|\kappa| \le \pi/h`, :math:`\rho = e^{-h/x_c}`: Eq. (2) folded (aliased) into the
+    grid's band; it tends to Eq. (2) as :math:`h \to 0`."""
+    rho = math.exp(-h / xc)
+    kappa = np.asarray(kappa, float)
+    return h / (2 * np.pi) * sigma_k ** 2 * (1 - rho ** 2) / (1 - 2 * rho * np.cos(kappa * h) + rho ** 2)
+
+
+class SeededInnovations:
+    """The innovation source of the simulation's field: ``eps(r, direction, j0, j1)``, the
+    standard normal innovations of grid indices j0..j1-1 of stream ``direction`` (1 forward,
+    2 backward) of realisation r, fixed by (seed, r, direction, block of
+    :data:`FIELD_BLOCK` indices) whatever the chunking or domain (picklable, so a stream
+    can be checkpointed)."""
+
+    def __init__(self, seed):
+        self.seed = int(seed)
+
+    def block(self, r, direction, b):
+        ss = np.random.SeedSequence([self.seed, int(r), int(direction), int(b)])
+        return np.random.Generator(np.random.PCG64(ss)).standard_normal(FIELD_BLOCK)
+
+    def __call__(self, r, direction, j0, j1):
+        out = np.empty(j1 - j0)
+        b0, b1 = j0 // FIELD_BLOCK, (j1 - 1) // FIELD_BLOCK
+        for b in range(b0, b1 + 1):
+            e = self.block(r, direction, b)
+            lo, hi = max(j0, b * FIELD_BLOCK), min(j1, (b + 1) * FIELD_BLOCK)
+            out[lo - j0:hi - j0] = e[lo - b * FIELD_BLOCK:hi - b * FIELD_BLOCK]
+        return out
+
+
+class OUStream:
+    r"""The OU field :math:`\xi_j = \xi(jh)`, :math:`j \ge -n_{back}`, of a set of
+    realisations, generated as far forward as it is read: the one sampler of the package.
+
+    :math:`\xi_0 \sim N(0, \sigma^2)`; forward
+    :math:`\xi_j = \rho\xi_{j-1} + \sigma\sqrt{1-\rho^2}\,\epsilon_j` (stream 1), backward
+    :math:`\xi_{-j} = \rho\xi_{-j+1} + \sigma\sqrt{1-\rho^2}\,\epsilon'_j` (stream 2) -- the OU
+    process is reversible, so this is the exact stationary law of Eq. (1) on the grid.
+    ``innovations(r, direction, j0, j1)`` supplies the standard normal
+    :math:`\epsilon` (index 0 of stream 1 starts the field), e.g. :class:`SeededInnovations`.
+    """
+
+    def __init__(self, innovations, reals, h, xc, n_back, sigma=1.0):
+        self.eps, self.reals, self.n_back = innovations, list(reals), int(n_back)
+        self.rho = math.exp(-h / xc)
+        self.s = sigma * math.sqrt(-math.expm1(-2 * h / xc))
+        R = len(self.reals)
+        back = np.empty((R, self.n_back + 1))       # indices -n_back..0
+        for i, r in enumerate(self.reals):
+            x0 = sigma * self.eps(r, 1, 0, 1)[0]
+            e = self.eps(r, 2, 1, self.n_back + 1) * self.s
+            tail = lfilter([1.0], [1.0, -self.rho], e, zi=[self.rho * x0])[0] if self.n_back else e
+            back[i, -1] = x0
+            back[i, :-1] = tail[::-1]
+        self.start = -self.n_back                  # grid index of buf[:, 0]
+        self.buf = back
+        self.checked = self.start                  # first grid index not yet sign-checked
+
+    @property
+    def last(self):
+        return self.start + self.buf.shape[1] - 1
+
+    def window(self, lo, hi):
+        """xi for grid indices lo..hi (inclusive), shape (R, hi - lo + 1)."""
+        if lo < self.start:
+            raise RuntimeError("field window moved backwards")
+        if hi > self.last:
+            j0, j1 = self.last + 1, hi + 1
+            new = np.empty((len(self.reals), j1 - j0))
+            for i, r in enumerate(self.reals):
+                e = self.eps(r, 1, j0, j1) * self.s
+                new[i] = lfilter([1.0], [1.0, -self.rho], e, zi=[self.rho * self.buf[i, -1]])[0]
+            self.buf = np.concatenate([self.buf[:, lo - self.start:], new], axis=1)
+        else:
+            self.buf = self.buf[:, lo - self.start:]
+        self.start = lo
+        return self.buf[:, :hi - lo + 1]
+
+    def unchecked(self):
+        """Values generated but not yet sign-checked (and mark them checked)."""
+        out = self.buf[:, max(self.checked - self.start, 0):]
+        self.checked = self.last + 1
+        return out
+
+
+def ou_window(n, h, xc, size=1, seed=0, start=0):
+    """``size`` realisations of the unit OU field at grid indices start..start+n-1
+    (spacing ``h``), exactly as the Monte Carlo simulation sees it (shape (size, n)):
+    :class:`OUStream` with :func:`SeededInnovations`."""
+    n = int(n)
+    h, xc = check_positive("h (field grid spacing)", h), check_positive("xc", xc)
+    if n < 1:
+        raise ParameterError(f"n must be >= 1, got {n}")
+    back = max(0, -int(start))
+    st = OUStream(SeededInnovations(seed), range(int(size)), h, xc, back)
+    return st.window(int(start), int(start) + n - 1).copy()
 
 
 def empirical_covariance(k, dx, max_lag):

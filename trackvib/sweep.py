@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["sweep", "code_version", "task_key", "Progress"]
+__all__ = ["sweep", "code_version", "task_key", "Progress", "write_atomic"]
 
 _PACKAGE = Path(__file__).resolve().parent
 
@@ -96,7 +96,9 @@ class Progress:
         self.stream.flush()
 
 
-def _write_atomic(path: Path, obj) -> None:
+def write_atomic(path: Path, obj) -> None:
+    """Pickle ``obj`` to ``path`` through a temporary file in the same directory and an
+    atomic rename, so a reader never sees a half-written file."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-")
     with os.fdopen(fd, "wb") as fh:
         pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
@@ -149,7 +151,7 @@ def sweep(func, tasks, *, cache=None, n_jobs: int = 1, backend: str | None = Non
     def finish(i, value):
         results[i] = value
         if paths is not None:
-            _write_atomic(paths[i], value)
+            write_atomic(paths[i], value)
         bar.update()
 
     if todo and n_jobs == 1 and backend is None:

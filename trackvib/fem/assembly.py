@@ -25,10 +25,21 @@ from ..params import ParameterError, Track, check_positive
 from ..quasistatic import quasistatic_exponents
 from .elements import element_matrices, exponential_gram, linear_gram
 
-__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "BANDWIDTH"]
+__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "BANDWIDTH", "to_banded"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
 BANDWIDTH = 5
+
+
+def to_banded(A, kl: int = BANDWIDTH, ku: int = BANDWIDTH, extra: int = 0) -> np.ndarray:
+    """LAPACK band storage of the sparse matrix ``A`` (``ab[extra + ku + i - j, j] = A[i, j]``;
+    ``extra = kl`` leaves the rows ``gbtrf`` needs for its fill-in).  Duplicate entries of a
+    COO matrix are summed (``np.add.at``)."""
+    A = sp.coo_matrix(A)
+    n = A.shape[1]
+    ab = np.zeros((extra + kl + ku + 1, n), dtype=A.dtype)
+    np.add.at(ab, (extra + ku + A.row - A.col, A.col), A.data)
+    return ab
 
 
 @dataclass(frozen=True)
@@ -170,7 +181,7 @@ class FEModel:
         k = np.asarray(k_nodes)
         if k.shape != (self.mesh.n_nodes,):
             raise ParameterError(f"k_nodes must have one value per node ({self.mesh.n_nodes})")
-        g = linear_gram(self.mesh.Le)
+        g = linear_gram(self.mesh.Le, 1)
         blocks = k[:-1, None, None] * g[0] + k[1:, None, None] * g[1]
         return self._element_scatter(blocks)
 

@@ -41,7 +41,8 @@ All integrands are polynomials of degree <= 6, so 4-point Gauss-Legendre quadrat
 :math:`\hat K_e = \int N^T \hat k N` is integrated either for the complex exponential
 :math:`e^{-i\kappa\tilde x}` (the analytic cosine: 16-point Gauss-Legendre, exact to
 round-off for :math:`\kappa L_e \le \pi`, see :func:`exponential_gram`) or for a field
-interpolated linearly between the nodes (exact, 4 points).
+interpolated linearly between the nodes or between sub-points of the element
+(:func:`linear_gram`, exact, 4 points per sub-interval).
 """
 from __future__ import annotations
 
@@ -139,15 +140,25 @@ def exponential_gram(L: float, kappa: float, npoints: int = 16) -> np.ndarray:
     return np.einsum("q,qi,qj->ij", w * np.exp(-1j * kappa * x), N0, N0)
 
 
-def linear_gram(L: float) -> np.ndarray:
-    """Gram matrices for a field interpolated linearly between the element nodes.
+def linear_gram(L: float, n_sub: int = 1) -> np.ndarray:
+    r"""Gram matrices for a field interpolated linearly on ``n_sub`` equal sub-intervals of
+    the element (``n_sub = 1``: linearly between the element nodes).
 
-    Returns shape (2, 4, 4): :math:`\\int N^T \\phi_a N` with :math:`\\phi_1 = 1 - \\xi`,
-    :math:`\\phi_2 = \\xi`; the element matrix for nodal values (k1, k2) is
-    ``k1 * G[0] + k2 * G[1]`` (integrand degree 7: 4 Gauss points are exact).
+    Returns shape (n_sub + 1, 4, 4): ``G[s]`` = :math:`\int N^T \phi_s N` with
+    :math:`\phi_s` the hat function of sub-point :math:`s L/n_{sub}`; the element matrix of a
+    field with sub-point values :math:`k_s` is :math:`\sum_s k_s G_s` (exact: integrand
+    degree 7, 4 Gauss points per sub-interval).
     """
     L = _check_L(L)
-    x, w = gauss(4, L)
-    N0 = shape_functions(x, L)
-    phi = np.stack([1 - x / L, x / L])
-    return np.einsum("q,aq,qi,qj->aij", w, phi, N0, N0)
+    if isinstance(n_sub, bool) or int(n_sub) != n_sub or n_sub < 1:
+        raise ParameterError(f"n_sub (sub-intervals per element) must be an integer >= 1, got {n_sub!r}")
+    n_sub = int(n_sub)
+    h = L / n_sub
+    G = np.zeros((n_sub + 1, 4, 4))
+    xq, wq = gauss(4, h)
+    t = xq / h
+    for s in range(n_sub):
+        N = shape_functions(s * h + xq, L)
+        G[s] += np.einsum("q,qi,qj->ij", wq * (1 - t), N, N)
+        G[s + 1] += np.einsum("q,qi,qj->ij", wq * t, N, N)
+    return G

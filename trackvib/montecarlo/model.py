@@ -1,0 +1,138 @@
+r"""The discrete parametric model of the Monte Carlo simulation: assembled matrices, the
+banded factorisation of Newmark's effective matrix and the element-wise products with the
+moving stiffness variation.
+
+The moving-frame FE model of :mod:`trackvib.fem` (Hermite beam elements + the vehicle DOF,
+Eqs. 35-42) with the localised boundaries of :mod:`trackvib.fem.boundary` at
+:math:`\omega_b`, and the stiffness variation
+
+.. math::
+
+   \hat K(t_n) = \int N^T \hat k(\tilde x + vt_n) N\,d\tilde x ,
+
+exact for the field interpolated linearly on the grid of spacing :math:`h = L_e/n_s`: each
+element is split into :math:`n_s` sub-intervals (:func:`trackvib.fem.elements.linear_gram`).
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import eigvals, lapack
+
+from ..fem.assembly import BANDWIDTH, assemble, to_banded
+from ..fem.boundary import localised_boundary
+from ..fem.elements import linear_gram
+from ..fem.periodic import quasi_static
+from ..params import ParameterError, Track, check_positive
+from .setup import Setup
+
+__all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS", "MAX_DENSE_DOFS"]
+
+#: |k^| bound used for the contraction estimate, in units of sigma_k (a Gaussian field
+#: exceeds 6 sigma with probability 2e-9 per point)
+K_BOUND_SIGMAS = 6.0
+#: largest model slowest_decay hands to the dense generalised eigensolver (2n x 2n pencil)
+MAX_DENSE_DOFS = 2000
+
+
+class ParametricModel:
+    """Assembled matrices, factorisation and index arrays for one (track, v, setup)."""
+
+    def __init__(self, track: Track, v: float, setup: Setup):
+        self.track, self.v, self.setup = track, v, setup
+        mesh = setup.mesh()
+        self.mesh = mesh
+        self.dt = setup.dt(v)
+        model = assemble(track, v, mesh)
+        self.fe = model
+        Kb, Cb, Mb = zip(*(localised_boundary(track, v, setup.omega_b, s) for s in ("behind", "front")))
+        self.M = (model.M + model.boundary_matrix(*Mb)).tocsr()
+        self.C = (model.C + model.boundary_matrix(*Cb)).tocsr()
+        self.K = (model.K + model.boundary_matrix(*Kb)).tocsr()
+        self.abar = quasi_static(model)
+        n = model.ndof
+        dt = self.dt
+        self.a0, self.a1 = 4.0 / dt ** 2, 2.0 / dt
+        kl = ku = BANDWIDTH
+        A0 = self.K + self.a0 * self.M + self.a1 * self.C
+        ab = to_banded(A0, kl, ku, extra=kl)
+        self.lu, self.piv, info = lapack.dgbtrf(ab, kl, ku)
+        if info != 0:                                          # pragma: no cover
+            raise ParameterError(f"singular effective matrix (info {info})")
+        self.n = n
+        nn = mesh.n_nodes
+        self.beam = mesh.dofs(np.arange(nn)).reshape(-1)       # (2 nn,) node-major
+        self.ns = setup.steps_per_element
+        self.W = linear_gram(mesh.Le, self.ns).reshape(self.ns + 1, 16)
+        ab_nodes = self.abar[self.beam].reshape(nn, 2)
+        self.abar_e = np.concatenate([ab_nodes[:-1], ab_nodes[1:]], axis=1)   # (ne, 4)
+        self.ne = mesh.n_elements
+        self.nb = mesh.n_behind
+        # grid index (relative to x = 0 under the vehicle at t = 0) of node 0 at step 0
+        self.j_left = -self.nb * self.ns
+        self.n_grid = self.ne * self.ns + 1
+        self.iz, self.iu = mesh.iz, mesh.iu0
+
+    def contraction(self, sigma_k):
+        """Estimate of the fixed-point contraction |k^|max dt^2 / (4 m)."""
+        return K_BOUND_SIGMAS * sigma_k / (self.a0 * self.track.m + self.track.kbar)
+
+    def element_fields(self, win, n):
+        """(R, ne, ns+1) strided view of the field values of every element at step n
+        (``win`` covers grid indices j_left + n .. j_left + n + n_grid - 1)."""
+        R = win.shape[0]
+        st = win.strides
+        return np.lib.stride_tricks.as_strided(win, shape=(R, self.ne, self.ns + 1),
+                                               strides=(st[0], self.ns * st[1], st[1]),
+                                               writeable=False)
+
+    def blocks(self, kel):
+        """Element matrices of K^ for element fields kel (R, ne, ns+1): shape (4, 4, R, ne)."""
+        R = kel.shape[0]
+        B = np.ascontiguousarray(kel).reshape(-1, self.ns + 1) @ self.W     # (R ne, 16)
+        return np.ascontiguousarray(B.T).reshape(4, 4, R, self.ne)
+
+    def apply(self, B, ye):
+        """Element products sum_j B_ij ye_j; ye shape (4, R, ne) -> (4, R, ne)."""
+        return np.einsum("ijre,jre->ire", B, ye)
+
+    def gather(self, Y):
+        """Element DOF values (4, R, ne) of global vectors Y (R, n).  The beam DOFs are all
+        but the vehicle DOF ``iz`` (numbered after the contact node), node-major."""
+        iz = self.iz
+        Yb = np.concatenate([Y[:, :iz], Y[:, iz + 1:]], axis=1).reshape(Y.shape[0], -1, 2)
+        return np.stack([Yb[:, :-1, 0], Yb[:, :-1, 1], Yb[:, 1:, 0], Yb[:, 1:, 1]])
+
+    def scatter(self, oe):
+        """Global vectors (R, n) from element contributions (4, R, ne)."""
+        R = oe.shape[1]
+        iz = self.iz
+        nodes = np.empty((R, self.ne + 1, 2))
+        nodes[:, :-1, 0] = oe[0]
+        nodes[:, -1, 0] = 0.0
+        nodes[:, 1:, 0] += oe[2]
+        nodes[:, :-1, 1] = oe[1]
+        nodes[:, -1, 1] = 0.0
+        nodes[:, 1:, 1] += oe[3]
+        flat = nodes.reshape(R, -1)
+        out = np.empty((R, self.n))
+        out[:, :iz] = flat[:, :iz]
+        out[:, iz] = 0.0
+        out[:, iz + 1:] = flat[:, iz:]
+        return out
+
+
+def slowest_decay(track: Track, v: float, setup: Setup) -> float:
+    r"""Decay time [s] of the least damped free motion of the constant (k^ = 0) FE model with
+    its localised boundaries: :math:`1/\min(-\operatorname{Re}s)` over the eigenvalues s of
+    the quadratic pencil :math:`s^2M + sC + K` (dense; meant for the small Monte Carlo
+    meshes).  A burn-in of :math:`\ln(10^6)` decay times removes the start-up transient
+    to 1e-6 of its size."""
+    mdl = ParametricModel(track, check_positive("v (speed)", v), setup)
+    M, C, K = (A.toarray() for A in (mdl.M, mdl.C, mdl.K))
+    n = M.shape[0]
+    if n > MAX_DENSE_DOFS:
+        raise ParameterError(f"slowest_decay: {n} DOFs is too many for the dense eigensolver")
+    Z, I = np.zeros((n, n)), np.eye(n)
+    ev = eigvals(np.block([[Z, I], [-K, -C]]), np.block([[I, Z], [Z, M]]))
+    ev = ev[np.isfinite(ev)]
+    return float(1.0 / np.min(-ev.real))

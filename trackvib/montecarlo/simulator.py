@@ -1,0 +1,373 @@
+r"""The Monte Carlo simulator of the full parametric FE model: :func:`simulate`.
+
+With :math:`a = \bar a + y` (:math:`\bar a` the quasi-static state) the deviation obeys
+
+.. math::
+
+   M\ddot y + C\dot y + [\bar K + K_b + \hat K(t)]\,y = -\hat K(t)\,\bar a,
+
+integrated by Newmark's constant average acceleration (:math:`\delta = 1/2`,
+:math:`\alpha = 1/4`).  Nothing is linearised: :math:`\hat K(t)\,y` is kept, so every order
+of the parametric excitation is in the result.
+
+Solving a step exactly
+----------------------
+With :math:`A_0 = \bar K + K_b + 4M/\Delta t^2 + 2C/\Delta t` (constant, one banded LU) each
+step solves :math:`(A_0 + \hat K_{n+1})y_{n+1} = r_n` by fixed-point iterations
+:math:`y^{(j+1)} = A_0^{-1}(r_n - \hat K_{n+1}y^{(j)})`, started from Newmark's predictor,
+until the estimated error is at round-off (1e-15 of max |y|).  The contraction factor is
+about :math:`|\hat k|\Delta t^2/4m \approx 10^{-3}` here (a bound is checked:
+:class:`~trackvib.params.ParameterError` naming dt if it is not small).  All realisations of
+a group go through one multi-right-hand-side banded solve per iteration; the element
+products are vectorised over elements and realisations.  Every realisation is integrated a
+second time with the linearised model (:math:`\hat K y` dropped) on the same field: a
+control variate whose exact variance :func:`~trackvib.montecarlo.first_order_sigma` knows.
+
+Negative stiffness
+------------------
+A Gaussian field has :math:`k < 0` with probability :math:`\Phi(-1/V)` per point (4e-4 for
+V = 0.3).  Policy ``negative``: ``"raise"`` (default) stops with a ParameterError at the
+first negative grid value; ``"allow"`` keeps the Gaussian model (what the perturbation
+method and the paper assume) and counts every negative grid value and excursion;
+``"clip"`` uses :math:`\max(k, 0)` and counts the same.  The counts are in every result.
+
+Long runs are cut into chunks; after each chunk the complete state (displacements,
+velocities, accelerations, field stream, batch sums) is written atomically to the cache
+directory, so an interrupted run resumes from the last finished chunk with bit-identical
+results.
+"""
+from __future__ import annotations
+
+import math
+import pickle
+from pathlib import Path
+
+import numpy as np
+from scipy.linalg import lapack
+from scipy.sparse.linalg import spsolve
+
+from ..fem.assembly import BANDWIDTH
+from ..field import OUStream, SeededInnovations
+from ..params import Field, ParameterError, Track, check_positive
+from ..sweep import Progress, sweep, task_key, write_atomic
+from .first_order import first_order_sigma
+from .model import ParametricModel
+from .result import MCResult, negative_fraction
+from .setup import Setup
+from .statistics import batch_ci, batch_ci_cv, integrated_time
+
+__all__ = ["simulate", "NEGATIVE_POLICIES", "MAX_CONTRACTION"]
+
+NEGATIVE_POLICIES = ("raise", "allow", "clip")
+#: largest allowed fixed-point contraction estimate 6 sigma_k / (4 m / dt^2 + kbar)
+MAX_CONTRACTION = 0.1
+
+
+def _check_inputs(track, v, field, V, negative, n_real, duration, burn_in, batch_time):
+    if not isinstance(track, Track):
+        raise ParameterError(f"track must be a Track, got {track!r}")
+    v = check_positive("v (speed)", v)
+    if not isinstance(field, Field):
+        raise ParameterError(f"field must be a Field, got {field!r}")
+    V = check_positive("V (variation coefficient)", V)
+    if negative not in NEGATIVE_POLICIES:
+        raise ParameterError(f"negative (negative-stiffness policy) must be one of "
+                             f"{NEGATIVE_POLICIES}, got {negative!r}")
+    if isinstance(n_real, bool) or int(n_real) != n_real or n_real < 1:
+        raise ParameterError(f"n_real must be a positive integer, got {n_real!r}")
+    check_positive("duration", duration)
+    check_positive("batch_time", batch_time)
+    if not (np.isfinite(burn_in) and burn_in >= 0):
+        raise ParameterError(f"burn_in must be >= 0 s, got {burn_in!r}")
+    return v, V
+
+
+def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
+             n_real: int = 8, duration: float = 20.0, burn_in: float = 4.0,
+             batch_time: float = 2.0, chunk_batches: int = 5, seed: int = 0,
+             negative: str = "raise", cache=None, progress: bool = True,
+             max_chunks=None, store_real: int = 1, max_iter: int = 30,
+             tol: float = 1e-15, dt=None, first_order=None,
+             desc: str = "monte carlo", stream=None, n_groups: int = 1,
+             n_jobs: int = 1) -> MCResult:
+    """Monte Carlo run: ``n_real`` independent realisations simulated together.
+
+    Parameters
+    ----------
+    track, v, field : the model, speed [m/s] and field (only ``field.xc`` is used).
+    V : variation coefficient sigma_k / kbar (> 0).
+    setup : :class:`~trackvib.montecarlo.Setup` (see :func:`~trackvib.montecarlo.design`).
+    duration : recorded time per realisation [s] (after ``burn_in`` [s]); both are rounded
+        up to whole batches of ``batch_time`` [s].
+    chunk_batches : batches per checkpoint chunk.
+    seed : int; realisation r uses the field streams (seed, r, .).
+    negative : negative-stiffness policy, see :data:`NEGATIVE_POLICIES`.
+    cache : directory for chunk checkpoints (resumable); None: no checkpoints.
+    max_chunks : stop after computing this many chunks (returns None): an interruption,
+        for testing resumption.
+    store_real : number of realisations whose full time series are kept.
+    max_iter, tol : fixed-point iterations per step; they stop when the estimated error
+        (last update times the observed contraction) is below ``tol`` times max |y|
+        (round-off: 1e-15).
+    dt : optional check only: must equal ``setup.dt(v)``.
+    first_order : the exact first-order (sigma_z_bar, sigma_u_bar) of this discrete model
+        (default: computed by :func:`~trackvib.montecarlo.first_order_sigma`).
+    n_groups, n_jobs : the realisations are split into ``n_groups`` groups (each simulated
+        as one multi-right-hand-side system, checkpointed on its own), run on ``n_jobs``
+        processes through :func:`trackvib.sweep.sweep`.  The result depends on the grouping
+        (at round-off, through the iteration stopping test) but never on ``n_jobs``.
+    stream : for tests only -- a callable ``(h, n_back, R)`` returning an object with the
+        methods ``window(lo, hi)`` and ``unchecked()`` of the OU stream (e.g. a deterministic
+        harmonic); the result then refers to that field.
+    """
+    v, V = _check_inputs(track, v, field, V, negative, n_real, duration, burn_in, batch_time)
+    if dt is not None:
+        dt = check_positive("dt", dt)
+        if abs(dt - setup.dt(v)) > 1e-12 * dt:
+            raise ParameterError(
+                f"dt = {dt:g} s does not match the setup: dt must be Le / (n_s v) = "
+                f"{setup.dt(v):.6g} s (the field moves one grid point per step)")
+    mdl = ParametricModel(track, v, setup)
+    sigma_k = V * track.kbar
+    rho_c = mdl.contraction(sigma_k)
+    if rho_c > MAX_CONTRACTION:
+        raise ParameterError(
+            f"dt = {mdl.dt:.4g} s is too large for the fixed-point solution of the parametric "
+            f"term: contraction estimate {rho_c:.3g} > {MAX_CONTRACTION} (reduce Le or raise "
+            f"steps_per_element)")
+    dt = mdl.dt
+    nbs = max(1, int(round(batch_time / dt)))        # steps per batch
+    n_burn_b = math.ceil(burn_in / (nbs * dt) - 1e-9)
+    n_rec_b = max(2, math.ceil(duration / (nbs * dt) - 1e-9))
+    chunk_batches = int(chunk_batches)
+    if chunk_batches < 1:
+        raise ParameterError(f"chunk_batches must be >= 1, got {chunk_batches}")
+    R = int(n_real)
+    if isinstance(n_groups, bool) or int(n_groups) != n_groups or not 1 <= n_groups <= R:
+        raise ParameterError(f"n_groups must be an integer in 1..n_real, got {n_groups!r}")
+    n_groups = int(n_groups)
+    bounds = [R * g // n_groups for g in range(n_groups + 1)]
+    tasks = [dict(track=track, v=v, xc=field.xc, V=V, setup=setup,
+                  reals=list(range(bounds[g], bounds[g + 1])), nbs=nbs, n_burn_b=n_burn_b,
+                  n_rec_b=n_rec_b, chunk_batches=chunk_batches, seed=int(seed),
+                  negative=negative, store_real=int(store_real) if g == 0 else 0,
+                  max_iter=int(max_iter), tol=float(tol)) for g in range(n_groups)]
+    run_kw = dict(cache=None if cache is None else str(cache), max_chunks=max_chunks,
+                  stream=stream)
+    if n_groups == 1 or n_jobs == 1:
+        parts = []
+        for g, task in enumerate(tasks):
+            d = desc if n_groups == 1 else f"{desc} [group {g + 1}/{n_groups}]"
+            parts.append(_run_group(**task, **run_kw, progress=progress, desc=d))
+    else:
+        if stream is not None:
+            raise ParameterError("stream: test streams run with n_jobs = 1 only")
+        parts = sweep(_run_group, [dict(t, **run_kw, progress=False, desc="") for t in tasks],
+                      n_jobs=n_jobs, progress=progress, desc=desc)
+    if any(p is None for p in parts):
+        return None
+    if first_order is None:
+        first_order = first_order_sigma(track, v, field.xc, setup)
+    var1z, var1u = (first_order[0] * sigma_k) ** 2, (first_order[1] * sigma_k) ** 2
+    s1 = np.concatenate([p["s1"] for p in parts], axis=1)[:, :, n_burn_b:]
+    s2 = np.concatenate([p["s2"] for p in parts], axis=1)[:, :, n_burn_b:]
+    stz, stu = batch_ci(s1[0], s2[0], nbs), batch_ci(s1[1], s2[1], nbs)
+    f1z, f1u = batch_ci(s1[2], s2[2], nbs), batch_ci(s1[3], s2[3], nbs)
+    cvz = batch_ci_cv(s1[0], s2[0], s1[2], s2[2], nbs, var1z)
+    cvu = batch_ci_cv(s1[1], s2[1], s1[3], s2[3], nbs, var1u)
+    ser = parts[0]["series"]
+    rec = ser[:, :, n_burn_b * nbs:]
+    ok = rec.shape[-1] > 10 and rec.shape[1] > 0
+    tz = integrated_time(rec[0] ** 2) * dt if ok else float("nan")
+    tu = integrated_time(rec[1] ** 2) * dt if ok else float("nan")
+    neg = dict(points=sum(p["neg"]["points"] for p in parts),
+               excursions=sum(p["neg"]["excursions"] for p in parts),
+               generated=sum(p["neg"]["generated"] for p in parts),
+               min_k=min(p["neg"]["min_k"] for p in parts))
+    neg["fraction"] = neg["points"] / max(neg["generated"], 1)
+    neg["expected_fraction"] = negative_fraction(V)
+    steps = (n_burn_b + n_rec_b) * nbs
+    t = dt * np.arange(1, ser.shape[-1] + 1)
+    return MCResult(
+        v=v, xc=field.xc, V=V, setup=setup, n_real=R, duration=n_rec_b * nbs * dt,
+        burn_in=n_burn_b * nbs * dt, batch_time=nbs * dt, seed=int(seed), negative=negative,
+        sigma_z=stz["std"], sigma_u=stu["std"], rms_z=stz["rms"], rms_u=stu["rms"],
+        mean_z=stz["mean"], mean_u=stu["mean"],
+        sigma_z_cv=cvz["std"], sigma_u_cv=cvu["std"], rms_z_cv=cvz["rms"], rms_u_cv=cvu["rms"],
+        mean_z_cv=cvz["mean"], mean_u_cv=cvu["mean"],
+        first_order_z=math.sqrt(var1z), first_order_u=math.sqrt(var1u),
+        first_order_mc_z=f1z["std"], first_order_mc_u=f1u["std"],
+        batches=stz["batches"], tau_z=tz, tau_u=tu, negatives=neg, sigma_k=sigma_k,
+        steps=steps, dt=dt, ndof=mdl.n,
+        mean_iterations=sum(p["iters"] for p in parts) / max(steps * n_groups, 1),
+        chunks_computed=sum(p["computed"] for p in parts),
+        chunks_loaded=sum(p["loaded"] for p in parts),
+        zbar=float(mdl.abar[mdl.iz]), ubar=float(mdl.abar[mdl.iu]),
+        batch_s1=s1, batch_s2=s2, series_t=t, series=ser)
+
+
+def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batches, seed,
+               negative, store_real, max_iter, tol, cache=None, max_chunks=None,
+               stream=None, progress=True, desc=""):
+    """One group of realisations, chunk by chunk, with checkpoints in ``cache``.
+    Returns the raw batch sums etc. (None if stopped by ``max_chunks``)."""
+    mdl = ParametricModel(track, v, setup)
+    sigma_k = V * track.kbar
+    R = len(reals)
+    n_batches = n_burn_b + n_rec_b
+    n_chunks = math.ceil(n_batches / chunk_batches)
+    cfg = dict(track=track, v=v, xc=xc, V=V, setup=setup, reals=list(reals), nbs=nbs,
+               n_burn_b=n_burn_b, n_rec_b=n_rec_b, chunk_batches=chunk_batches,
+               seed=int(seed), negative=negative, store_real=int(store_real),
+               max_iter=int(max_iter), tol=float(tol))
+    cdir = None
+    if cache is not None and stream is None:
+        cdir = Path(cache) / task_key(simulate, cfg)
+        cdir.mkdir(parents=True, exist_ok=True)
+    bar = Progress(n_chunks, desc, progress)
+    state = None
+    c0 = 0
+    if cdir is not None:
+        for path in sorted(cdir.glob("chunk-*.pkl"), reverse=True):
+            try:
+                with open(path, "rb") as fh:
+                    state = pickle.load(fh)
+                c0 = state["chunk"] + 1
+                break
+            except (EOFError, pickle.UnpicklingError):
+                continue
+    if state is None:
+        st = (OUStream(SeededInnovations(seed), reals, setup.h, xc, -mdl.j_left) if stream is None
+              else stream(setup.h, -mdl.j_left, R))
+        state = dict(chunk=-1, step=0, Y=np.zeros((2 * R, mdl.n)), Yd=np.zeros((2 * R, mdl.n)),
+                     Ydd=None, stream=st, s1=np.zeros((4, R, 0)), s2=np.zeros((4, R, 0)),
+                     neg=dict(points=0, excursions=0, generated=0, min_k=math.inf,
+                              prev_neg=np.zeros(R, bool)),
+                     iters=0, series=[])
+    loaded = c0
+    bar.update(c0)
+    computed = 0
+    for c in range(c0, n_chunks):
+        if max_chunks is not None and computed >= max_chunks:
+            return None
+        nb_here = min(chunk_batches, n_batches - c * chunk_batches)
+        _advance(mdl, state, nb_here * nbs, V, sigma_k, negative, max_iter, tol, store_real)
+        rec = state.pop("_rec").reshape(4, R, nb_here, nbs)
+        state["s1"] = np.concatenate([state["s1"], rec.sum(-1)], axis=2)
+        state["s2"] = np.concatenate([state["s2"], (rec ** 2).sum(-1)], axis=2)
+        state["chunk"] = c
+        computed += 1
+        if cdir is not None:
+            name = f"chunk-{c:05d}.pkl"
+            write_atomic(cdir / name, state)
+            for old in cdir.glob("chunk-*.pkl"):
+                if old.name != name:
+                    old.unlink(missing_ok=True)
+        bar.update()
+    ser = (np.concatenate(state["series"], axis=-1) if state["series"]
+           else np.zeros((4, 0, n_batches * nbs)))
+    return dict(s1=state["s1"], s2=state["s2"], series=ser, iters=state["iters"],
+                neg={k: val for k, val in state["neg"].items() if k != "prev_neg"},
+                computed=computed, loaded=loaded)
+
+
+def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter, tol, store_real):
+    r"""Integrate ``nsteps`` Newmark steps (in place on ``state``).
+
+    Rows 0..R-1 of the state are the full parametric model, rows R..2R-1 the linearised
+    (first-order) model on the same fields: :math:`(A_0)y_1 = r_1 - \hat K\bar a`.
+    """
+    R2 = state["Y"].shape[0]
+    R = R2 // 2
+    n0 = state["step"]
+    stream = state["stream"]
+    win = stream.window(mdl.j_left + n0, mdl.j_left + n0 + nsteps + mdl.n_grid - 1)
+    _check_negative(stream, state["neg"], V, negative, mdl)
+    xi = win if negative != "clip" else np.maximum(win, -1.0 / V)
+    kwin = sigma_k * xi                                          # k^ [N/m^2]
+    Y, Yd, Ydd = state["Y"], state["Yd"], state["Ydd"]
+    M, C = mdl.M, mdl.C
+    a0, a1, dt = mdl.a0, mdl.a1, mdl.dt
+    a2 = 4.0 / dt
+    abar_e = mdl.abar_e.T[:, None, :]                            # (4, 1, ne)
+    if Ydd is None:                                              # consistent start (Y = 0)
+        B = mdl.blocks(mdl.element_fields(kwin, 0))
+        f = -mdl.scatter(mdl.apply(B, abar_e + 0.0 * mdl.gather(Y[:R])))
+        a = np.ascontiguousarray(spsolve(M.tocsc(), f.T).reshape(mdl.n, R).T)
+        Ydd = np.concatenate([a, a])
+    rec = np.empty((4, R, nsteps))
+    iters = 0
+    rho_c = mdl.contraction(sigma_k)
+    lu, piv = mdl.lu, mdl.piv
+    kl = ku = BANDWIDTH
+    iz, iu = mdl.iz, mdl.iu
+    for k in range(nsteps):
+        B = mdl.blocks(mdl.element_fields(kwin[:, k + 1:], 0))
+        fa = mdl.scatter(mdl.apply(B, abar_e))                   # K^ abar
+        rhs = (M @ (a0 * Y + a2 * Yd + Ydd).T + C @ (a1 * Y + Yd).T).T
+        rhs[:R] -= fa
+        rhs[R:] -= fa
+        r0 = rhs[:R].copy()
+        # first iterate for the full model from the Newmark predictor, solved together
+        # with the linearised rows (which need no iteration)
+        Yp = Y[:R] + dt * Yd[:R] + (0.5 * dt * dt) * Ydd[:R]
+        rhs[:R] -= mdl.scatter(mdl.apply(B, mdl.gather(Yp)))
+        X, info = lapack.dgbtrs(lu, kl, ku, rhs.T, piv)
+        X = X.T
+        Yn = X[:R]
+        d = np.max(np.abs(Yn - Yp))
+        q = rho_c
+        it = 0
+        while d * q > tol * max(np.max(np.abs(Yn)), 1e-300):   # estimated error
+            it += 1
+            if it >= max_iter:
+                raise ParameterError(
+                    f"dt = {dt:.4g} s: the fixed-point iteration for the parametric term did "
+                    f"not converge in {max_iter} iterations (update {d:.3g}); reduce dt")
+            r = r0 - mdl.scatter(mdl.apply(B, mdl.gather(Yn)))
+            Ynew, info = lapack.dgbtrs(lu, kl, ku, r.T, piv)
+            Ynew = Ynew.T
+            dn = np.max(np.abs(Ynew - Yn))
+            q = min(max(dn / d, 1e-6), 0.5) if d > 0 else 0.0
+            d = dn
+            Yn = Ynew
+        iters += it + 1
+        Yn = np.concatenate([Yn, X[R:]])
+        Yddn = a0 * (Yn - Y) - a2 * Yd - Ydd
+        Yd = Yd + 0.5 * dt * (Ydd + Yddn)
+        Y, Ydd = Yn, Yddn
+        rec[0, :, k] = Y[:R, iz]
+        rec[1, :, k] = Y[:R, iu]
+        rec[2, :, k] = Y[R:, iz]
+        rec[3, :, k] = Y[R:, iu]
+    if not (np.all(np.isfinite(Y)) and np.all(np.isfinite(Yd))):
+        raise ParameterError(f"the time integration diverged (dt = {dt:.4g} s, V = {V:g}, "
+                             f"negative = {negative!r})")
+    state.update(Y=Y, Yd=Yd, Ydd=Ydd, step=n0 + nsteps, iters=state["iters"] + iters, _rec=rec)
+    if store_real:
+        state["series"].append(rec[:, :store_real].copy())
+
+
+def _check_negative(stream, neg, V, policy, mdl):
+    new = stream.unchecked()
+    if new.size == 0:
+        return
+    neg["min_k"] = min(neg["min_k"], float(1 + V * new.min()))
+    isneg = new < -1.0 / V
+    cnt = int(isneg.sum())
+    neg["generated"] += int(new.size)
+    if cnt:
+        if policy == "raise":
+            i, j = np.argwhere(isneg)[0]
+            raise ParameterError(
+                f"V = {V:g}: the Gaussian stiffness field becomes negative (k/kbar = "
+                f"{1 + V * new[i, j]:.3f} in realisation {stream.reals[i]}); choose the "
+                f"negative-stiffness policy negative='allow' (keep the Gaussian model, counted) "
+                f"or 'clip' (k = max(k, 0))")
+        starts = isneg[:, 0] & ~neg["prev_neg"]
+        runs = int(starts.sum()) + int(np.sum(isneg[:, 1:] & ~isneg[:, :-1]))
+        neg["points"] += cnt
+        neg["excursions"] += runs
+    neg["prev_neg"] = isneg[:, -1].copy()
+
+
