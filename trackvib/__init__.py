@@ -24,11 +24,11 @@ Modules (one concept each)
 ``field``         the random stiffness field, Eqs. (1)-(2), (30); samplers
 ``frf``           first-order frequency response functions H_ZK, H_UK, Eqs. (12)-(29)
 ``spectra``       response spectra and sigma_bar, Eqs. (30)-(34), (44)
-``perturbation``  the perturbation method's public face (re-exports frf and spectra)
 ``study``         the parameter study of Figs. 9-10 and its statement checks
 ``fem``           moving-frame finite elements, boundaries, Newmark, periodic solver
 ``psam``          the pseudo-spectral analysis method (Tables 1-2, Figs. 3-8)
-``montecarlo``    Monte Carlo simulation of the full parametric model
+``montecarlo``    Monte Carlo simulation of the full parametric model (subpackage: setup,
+                  model, first_order, statistics, result, simulator)
 ``sweep``         parallel, cached, resumable parameter sweeps
 ``results``       expensive results shared by several chapters, cached (P-SAM tables, Monte Carlo)
 ``report``        the rows of the reproduction report
