@@ -1,7 +1,8 @@
 """Command line: ``python -m trackvib <command> [TRACK] [options] [--json]``.
 
 TRACK selects the model: ``--preset NAME`` (default ``verification``) and any of the
-overrides ``--EI --kbar --G --m --zeta --beta --m0 --omega0 --zeta0 --g`` (SI units).
+overrides ``--EI --kbar --G --m --zeta --beta --m0 --omega0 --zeta0 --g`` (SI units);
+``--vehicle force`` replaces the spring-mass vehicle by a constant moving force.
 With ``--json`` a command prints exactly one JSON object on stdout.  Bad input exits
 with status 2 and one line on stderr naming the parameter; there is no traceback.
 
@@ -15,7 +16,7 @@ import json
 import math
 import sys
 
-from .params import ParameterError
+from .params import VEHICLE_KINDS, ParameterError
 from .presets import PRESETS, preset, preset_names
 
 __all__ = ["main", "build_parser", "track_from_args"]
@@ -62,16 +63,19 @@ def add_track_options(p: argparse.ArgumentParser) -> None:
                    + " (default: verification)")
     for name, (text, unit) in TRACK_OPTIONS.items():
         g.add_argument(f"--{name}", type=_float, metavar="X", help=f"{text} [{unit}]")
+    g.add_argument("--vehicle", choices=VEHICLE_KINDS, default="sdof",
+                   help="sdof: the spring-mass vehicle of Eq. (5) (default); force: a constant "
+                        "moving force -m0 g (no suspension; --omega0 and --zeta0 unused)")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
 
 
 def track_from_args(args):
-    """The Track named by ``--preset`` with the given overrides applied."""
+    """The Track named by ``--preset`` with the given overrides and ``--vehicle`` applied."""
     if args.preset not in PRESETS:
         raise ParameterError(f"--preset: unknown preset {args.preset!r}; known: "
                              + ", ".join(preset_names()))
     overrides = {k: getattr(args, k) for k in TRACK_OPTIONS if getattr(args, k) is not None}
-    return preset(args.preset).replace(**overrides)
+    return preset(args.preset).replace(**overrides).with_vehicle_kind(args.vehicle)
 
 
 def _emit(args, obj: dict, lines) -> None:
@@ -195,6 +199,9 @@ def _run_table(args):
     from .presets import preset_field
     from .results import table_grid
     track = track_from_args(args)
+    if args.number == 1 and track.vehicle.is_force:
+        raise ParameterError("--vehicle force: Table 1 is the vehicle's response and a moving "
+                             "force has none (z = 0); use table 2")
     field = preset_field(args.preset) if args.xc is None else Field(xc=args.xc)
     if args.n < 2:
         raise ParameterError(f"--n must be >= 2, got {args.n}")

@@ -276,7 +276,9 @@ def H_USK(track: Track, v, omega, x=0.0, method="exact", **kw) -> np.ndarray:
 
 # --- vehicle coupling, Eqs. (24)-(29) ----------------------------------------------
 def _zk(track: Track, omega, usk0, G0):
-    m0, c0, k0 = track.vehicle.m0, track.c0, track.k0
+    # the suspension between body and beam (zero for the moving force: then H_ZK = 0 and
+    # H_UK = H_USK, the beam under a constant moving load)
+    m0, c0, k0 = track.vehicle.m0, track.vehicle.contact_damping, track.vehicle.contact_stiffness
     N = (k0 - 1j * omega * c0) * usk0                                              # (25)
     D = (k0 - 1j * omega * c0 - omega ** 2 * m0) \
         + (1j * omega ** 3 * m0 * c0 - omega ** 2 * m0 * k0) * G0                   # (26)

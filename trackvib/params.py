@@ -4,7 +4,8 @@ The model has four parts, each a frozen dataclass that validates itself:
 
 * :class:`Vehicle` -- the SDOF vehicle: mass ``m0``, eigenfrequency ``omega0`` and
   damping ratio ``zeta0``; derived ``k0 = m0 omega0**2`` and ``c0 = 2 zeta0 sqrt(m0 k0)``
-  (Eq. 45).
+  (Eq. 45).  ``kind="force"`` makes it a constant moving force ``-m0 g`` instead (the
+  textbook moving-load problem; the limit of a very soft suspension, ``omega0 -> 0``).
 * :class:`Beam` -- the Bernoulli-Euler beam: bending stiffness ``EI`` and mass per
   length ``m``.
 * :class:`Foundation` -- the modified Kelvin foundation: mean vertical stiffness
@@ -29,7 +30,7 @@ import math
 from dataclasses import dataclass, replace as _dc_replace
 from numbers import Real
 
-__all__ = ["TrackvibError", "ParameterError", "NumericalError", "Vehicle", "Beam", "Foundation", "Field", "Track",
+__all__ = ["TrackvibError", "ParameterError", "NumericalError", "Vehicle", "VEHICLE_KINDS", "Beam", "Foundation", "Field", "Track",
            "TRACK_PARAMETERS", "check_positive", "check_nonnegative"]
 
 
@@ -79,16 +80,35 @@ def _validate(obj, positive=(), nonnegative=()):
         object.__setattr__(obj, name, check_nonnegative(name, getattr(obj, name)))
 
 
+#: the vehicle models: the SDOF spring-mass vehicle of Eq. (5), or a constant moving force
+VEHICLE_KINDS = ("sdof", "force")
+
+
 @dataclass(frozen=True)
 class Vehicle:
-    """SDOF vehicle of Eq. (5): mass ``m0`` [kg], ``omega0`` [rad/s], ``zeta0`` [-]."""
+    """SDOF vehicle of Eq. (5): mass ``m0`` [kg], ``omega0`` [rad/s], ``zeta0`` [-].
+
+    ``kind="force"``: a constant moving force ``-m0 g`` acting on the beam directly (no
+    suspension; ``omega0`` and ``zeta0`` are then not used).  It is the limit of the SDOF
+    vehicle as the suspension becomes very soft: the force the suspension passes to the
+    beam is ``-m0 g - m0 z''`` and ``z'' -> 0`` as ``omega0 -> 0``.  Every solver sees it
+    through :attr:`contact_stiffness` and :attr:`contact_damping` (zero for the force).
+    """
 
     m0: float = 1000.0
     omega0: float = 2.0 * math.pi
     zeta0: float = 1.0
+    kind: str = "sdof"
 
     def __post_init__(self):
         _validate(self, positive=("m0", "omega0"), nonnegative=("zeta0",))
+        if self.kind not in VEHICLE_KINDS:
+            raise ParameterError(f"vehicle kind must be one of {VEHICLE_KINDS}, got {self.kind!r}")
+
+    @property
+    def is_force(self) -> bool:
+        """True for the constant moving force (``kind="force"``)."""
+        return self.kind == "force"
 
     @property
     def k0(self) -> float:
@@ -99,6 +119,16 @@ class Vehicle:
     def c0(self) -> float:
         """Vehicle dashpot, ``c0 = 2 zeta0 sqrt(m0 k0)`` [N s/m] (Eq. 45)."""
         return 2.0 * self.zeta0 * math.sqrt(self.m0 * self.k0)
+
+    @property
+    def contact_stiffness(self) -> float:
+        """Spring between vehicle body and beam [N/m]: ``k0``, or 0 for the moving force."""
+        return 0.0 if self.is_force else self.k0
+
+    @property
+    def contact_damping(self) -> float:
+        """Dashpot between vehicle body and beam [N s/m]: ``c0``, or 0 for the moving force."""
+        return 0.0 if self.is_force else self.c0
 
 
 @dataclass(frozen=True)
@@ -190,6 +220,10 @@ class Track:
             (top if owner is None else parts[owner])[name] = value
         new = {k: _dc_replace(getattr(self, k), **v) for k, v in parts.items() if v}
         return _dc_replace(self, **new, **top)
+
+    def with_vehicle_kind(self, kind: str) -> "Track":
+        """Return a copy whose vehicle is of ``kind`` (:data:`VEHICLE_KINDS`)."""
+        return _dc_replace(self, vehicle=_dc_replace(self.vehicle, kind=kind))
 
     def as_dict(self) -> dict:
         """The ten independent parameters by flat name."""

@@ -145,10 +145,13 @@ def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
     """Discretisation error of the FE first-order response on a mesh of element length
     ``Le``: :math:`|H_{ZK}^{FE}(\\kappa v)/H_{ZK}(\\kappa v) - 1|` against the closed form
     (:func:`first_order_frf`), with the domain of :func:`periodic_model` (``tol``) and the
-    weak form ``form``.  Used to measure the convergence orders of the two forms."""
+    weak form ``form``.  Used to measure the convergence orders of the two forms.  For the
+    moving force (no vehicle response) the beam's :math:`H_{UK}(0, \\kappa v)` is compared."""
     from .fem.periodic import first_order
     model = periodic_model(track, v, kappa, Le=Le, tol=tol, form=form)
-    hz = first_order_frf(track, v, kappa * v)[0]
+    hz, hu = first_order_frf(track, v, kappa * v)
+    if track.vehicle.is_force:               # no vehicle response: the beam's under the load
+        return float(abs(first_order(model, kappa)[model.mesh.iu0] / hu - 1))
     return float(abs(first_order(model, kappa)[model.mesh.iz] / hz - 1))
 
 
@@ -229,8 +232,10 @@ def _placement(track, v, field, n, ngrid=3000):
     ds = 0.5 * math.pi / ngrid
     sz2 = 2.0 * field.sigma_k ** 2 / math.pi * fz.sum() * ds   # sigma^2 = (2 sig_k^2/pi) int |H|^2 ds
     su2 = 2.0 * field.sigma_k ** 2 / math.pi * fu.sum() * ds
-    rz, ru = fz / fz.sum(), fu / fu.sum()
-    mix = 0.5 * (rz + ru)
+    ru = fu / fu.sum()
+    zsum = fz.sum()                 # 0 for the moving force: place by the beam alone
+    rz = fz / zsum if zsum > 0 else np.zeros_like(fz)
+    mix = 0.5 * (rz + ru) if zsum > 0 else ru
     q = np.concatenate([[0.0], np.cumsum(mix)])
     se = np.concatenate([[0.0], s + 0.5 * ds])
     x, w = np.polynomial.legendre.leggauss(n)
@@ -238,9 +243,11 @@ def _placement(track, v, field, n, ngrid=3000):
     sn = np.interp(qn, q, se)
     kn = np.tan(sn) / field.xc
     hzn, hun = first_order_frf(track, v, kn * v)
-    mix_n = 0.5 * (np.abs(hzn) ** 2 / (fz.sum() * ds) + np.abs(hun) ** 2 / (fu.sum() * ds))
-    wz = 0.5 * w * (np.abs(hzn) ** 2 / (fz.sum() * ds)) / mix_n
-    wu = 0.5 * w * (np.abs(hun) ** 2 / (fu.sum() * ds)) / mix_n
+    dz = np.abs(hzn) ** 2 / (zsum * ds) if zsum > 0 else np.zeros(n)
+    du = np.abs(hun) ** 2 / (fu.sum() * ds)
+    mix_n = 0.5 * (dz + du) if zsum > 0 else du
+    wz = 0.5 * w * dz / mix_n
+    wu = (0.5 if zsum > 0 else 1.0) * w * du / mix_n
     return kn, wz, wu, math.sqrt(sz2) / field.sigma_k, math.sqrt(su2) / field.sigma_k, hzn, hun
 
 
@@ -248,7 +255,9 @@ def sigma(track: Track, v: float, field: Field, V: float, convention: str = ADOP
           n: int = 8, method: str = "periodic", check: bool = True, **kw) -> SigmaResult:
     """sigma_z/sigma_k and sigma_u/sigma_k of the FE model (P-SAM, 2n wavenumbers) and of
     the perturbation method, and their relative difference [%] (also with n wavenumbers).
-    With ``check=False`` only n wavenumbers are used (``err_*_half`` are then NaN)."""
+    With ``check=False`` only n wavenumbers are used (``err_*_half`` are then NaN).
+    For the moving force (``Vehicle(kind="force")``) the vehicle has no response:
+    ``sigma_z = sigma_z_fe = 0`` and ``err_z``, ``err_z_half`` are NaN (undefined)."""
     A = amplitude_for(V, convention)
     if not (isinstance(n, int) and n >= 2):
         raise ParameterError(f"n (number of wavenumbers) must be an integer >= 2, got {n!r}")
@@ -258,16 +267,17 @@ def sigma(track: Track, v: float, field: Field, V: float, convention: str = ADOP
         Rz, Ru = np.empty(nn), np.empty(nn)
         for i, k in enumerate(kn):
             r = single_harmonic(track, v, float(k), A, method=method, **kw)
-            Rz[i] = (r["rms_z"] / r["rms_z_first_order"]) ** 2
+            fz_i = r["rms_z_first_order"]
+            Rz[i] = (r["rms_z"] / fz_i) ** 2 if fz_i > 0 else math.nan
             Ru[i] = (r["rms_u"] / r["rms_u_first_order"]) ** 2
         # ratio estimator: the weights sum to 1 only up to the quadrature error, so
         # normalise (exact whenever R is constant, e.g. at first order)
-        gz = math.sqrt(float(np.sum(wz * Rz) / np.sum(wz)))
+        gz = math.sqrt(float(np.sum(wz * Rz) / np.sum(wz))) if np.sum(wz) > 0 else math.nan
         gu = math.sqrt(float(np.sum(wu * Ru) / np.sum(wu)))
         errs.append((100 * (gz - 1), 100 * (gu - 1)))
     if not check:
         errs.insert(0, (math.nan, math.nan))
-    return SigmaResult(v, V, A, sz, su, sz * gz, su * gu, errs[1][0], errs[1][1],
+    return SigmaResult(v, V, A, sz, su, sz * gz if sz > 0 else 0.0, su * gu, errs[1][0], errs[1][1],
                        errs[0][0], errs[0][1], kn, Rz, Ru)
 
 

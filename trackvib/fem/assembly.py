@@ -10,7 +10,12 @@ z is numbered directly after the contact node so that the band stays narrow
    m_0\ddot z + c_0(\dot z - \dot u_0) + k_0(z - u_0) = -m_0 g,
 
 i.e. ``m0`` on the diagonal of M, the spring/dashpot couplings in K and C, and the
-only external load, gravity :math:`-m_0 g`, on the z DOF.  Matrices are
+only external load, gravity :math:`-m_0 g`, on the z DOF.
+
+For the constant moving force (``Vehicle(kind="force")``) the z DOF is kept, so every
+solver sees the same layout, but decoupled (:func:`vehicle_row`): a critically damped
+oscillator on a rigid support with no load, so z = 0 exactly, and the load
+:math:`-m_0 g` acts on the beam at the contact node.  Matrices are
 ``scipy.sparse.csr_matrix`` (real; the stiffness-variation Gram matrix is complex).
 """
 from __future__ import annotations
@@ -25,7 +30,8 @@ from ..params import ParameterError, Track, check_positive
 from ..quasistatic import quasistatic_exponents
 from .elements import element_matrices, exponential_gram, linear_gram
 
-__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "BANDWIDTH"]
+__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "vehicle_row",
+           "VehicleRow", "BANDWIDTH"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
 BANDWIDTH = 5
@@ -175,6 +181,42 @@ class FEModel:
         return self._element_scatter(blocks)
 
 
+@dataclass(frozen=True)
+class VehicleRow:
+    """How the vehicle DOF z enters the matrices: ``m``, ``c``, ``k`` on its diagonal,
+    ``c_contact``, ``k_contact`` coupling it to the beam under it (added to the beam's
+    diagonal, subtracted off the diagonal), and the gravity load ``load`` on z
+    (``on_beam=False``) or on the beam at the contact node (``on_beam=True``)."""
+
+    m: float
+    c: float
+    k: float
+    c_contact: float
+    k_contact: float
+    load: float
+    on_beam: bool
+
+    def condensation(self, omega):
+        r""":math:`d = k - i\omega c - \omega^2 m` and :math:`e = -(k_c - i\omega c_c)`: the
+        z row reads :math:`d\,z + e\,u_0 = F_z` for one harmonic."""
+        omega = np.asarray(omega)
+        d = self.k - 1j * omega * self.c - omega ** 2 * self.m
+        e = -(self.k_contact - 1j * omega * self.c_contact) + 0j * omega
+        return d, e
+
+
+def vehicle_row(track: Track) -> VehicleRow:
+    """The vehicle DOF's entries (Eq. 5), or, for the moving force, a decoupled critically
+    damped dummy (``m0``, ``2 m0 omega0``, ``m0 omega0**2``) that carries no load."""
+    veh = track.vehicle
+    load = -veh.m0 * track.g
+    if veh.is_force:
+        return VehicleRow(veh.m0, 2.0 * veh.m0 * veh.omega0, veh.m0 * veh.omega0 ** 2,
+                          0.0, 0.0, load, True)
+    return VehicleRow(veh.m0, veh.c0, veh.k0, veh.contact_damping, veh.contact_stiffness,
+                      load, False)
+
+
 def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel:
     """Assemble M, C, K (Eqs. 40-41, mean stiffness) and the gravity load for speed v.
 
@@ -190,12 +232,13 @@ def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel
     K = model._element_scatter(np.broadcast_to(Ke, (ne, 4, 4)))
     iz, iu = mesh.iz, mesh.iu0
     n = mesh.ndof
-    coup = lambda a: sp.csr_matrix(([a, -a, -a, a], ([iz, iz, iu, iu], [iz, iu, iz, iu])),
-                                   shape=(n, n))
-    M = M + sp.csr_matrix(([track.m0], ([iz], [iz])), shape=(n, n))
-    C = C + coup(track.c0)
-    K = K + coup(track.k0)
+    row = vehicle_row(track)
+    coup = lambda diag, a: sp.csr_matrix(([diag, -a, -a, a], ([iz, iz, iu, iu], [iz, iu, iz, iu])),
+                                         shape=(n, n))
+    M = M + sp.csr_matrix(([row.m], ([iz], [iz])), shape=(n, n))
+    C = C + coup(row.c, row.c_contact)
+    K = K + coup(row.k, row.k_contact)
     F = np.zeros(n)
-    F[iz] = -track.m0 * track.g
+    F[iu if row.on_beam else iz] = row.load
     model.M, model.C, model.K, model.F = M.tocsr(), C.tocsr(), K.tocsr(), F
     return model

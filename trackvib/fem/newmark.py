@@ -12,7 +12,7 @@ moving frame), the narrow-band transparent boundaries of :mod:`.boundary` locali
 * Courant number (Eq. 43) :math:`C = |c|\Delta t/L_e \le 0.5` for every wave component:
   the stiffness pattern (:math:`c = v` in the moving frame) and the flexural waves at
   :math:`\omega_e` (:math:`c = \omega_e/|K_n|`);
-* at least 100 steps per vehicle period :math:`2\pi/\omega_0`;
+* at least 100 steps per vehicle period :math:`2\pi/\omega_0` (not for a moving force);
 * a whole number :math:`N_{\Delta t}` of steps per excitation period, so the
   :math:`N_{\Delta t}` effective matrices are factorised once (banded LU, LAPACK
   ``gbtrf``) and reused from period to period.
@@ -79,7 +79,9 @@ def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
     if Le is None:
         Le = Le_max
     c = max(v, float(we / np.abs(Ke).min()))
-    dt_max = min(COURANT * Le / c, 2 * np.pi / track.vehicle.omega0 / STEPS_PER_VEHICLE_PERIOD)
+    dt_max = COURANT * Le / c
+    if not track.vehicle.is_force:          # a moving force has no vehicle period
+        dt_max = min(dt_max, 2 * np.pi / track.vehicle.omega0 / STEPS_PER_VEHICLE_PERIOD)
     return Rules(Le_max, dt_max, lam_f, lam_k, c, 2 * np.pi / we)
 
 

@@ -29,7 +29,7 @@ import scipy.sparse.linalg as spla
 from scipy.linalg import lapack
 
 from ..params import ParameterError
-from .assembly import FEModel
+from .assembly import FEModel, vehicle_row
 from .boundary import dynamic_stiffness
 
 __all__ = ["system_matrix", "quasi_static", "first_order", "harmonic_balance",
@@ -80,7 +80,8 @@ def beam_point_load_response(model: FEModel, omega: float) -> np.ndarray:
     A[iz, :] = 0
     A[:, iz] = 0
     A[iz, iz] = 1.0
-    A[iu, iu] -= model.track.k0 - 1j * omega * model.track.c0
+    row = vehicle_row(model.track)
+    A[iu, iu] -= row.k_contact - 1j * omega * row.c_contact
     f = np.zeros(model.ndof, complex)
     f[iu] = 1.0
     return spla.spsolve(A.tocsc(), f)
@@ -132,13 +133,12 @@ SOLVERS = ("banded", "complex", "real")
 
 
 def _vehicle_condensation(track, om):
-    r"""The vehicle DOF eliminated per harmonic: with :math:`d = k_0 - i\omega c_0 -
-    \omega^2 m_0` and :math:`e = -(k_0 - i\omega c_0)` the vehicle row gives
-    :math:`z = (F_z\delta_{h0} - e\,u_0)/d`, so the contact node's u row gains :math:`-e^2/d`
-    on its diagonal and :math:`-e F_z/d` on its right-hand side."""
-    d = track.k0 - 1j * om * track.c0 - om ** 2 * track.m0
-    e = -(track.k0 - 1j * om * track.c0)
-    return d, e
+    r"""The vehicle DOF eliminated per harmonic (:meth:`.assembly.VehicleRow.condensation`):
+    with :math:`d = k_0 - i\omega c_0 - \omega^2 m_0` and :math:`e = -(k_0 - i\omega c_0)`
+    the vehicle row gives :math:`z = (F_z\delta_{h0} - e\,u_0)/d`, so the contact node's u
+    row gains :math:`-e^2/d` on its diagonal and :math:`-e F_z/d` on its right-hand side
+    (e = 0 for the moving force)."""
+    return vehicle_row(track).condensation(om)
 
 
 def _band_pattern(model: FEModel, kappa: float) -> dict:
@@ -191,7 +191,7 @@ def _solve_banded(model: FEModel, kappa: float, A: float, H: int, S: np.ndarray,
     Ki = 0.5 * tr.kbar * A * pat["G"].imag
     om = w * np.arange(H + 1)
     d, e = _vehicle_condensation(tr, om)
-    if np.any(np.abs(d) < 1e-9 * tr.k0):
+    if np.any(np.abs(d) < 1e-9 * vehicle_row(tr).k):
         return None                                     # vehicle resonance: not condensable
     cveh = -e ** 2 / d
     ent = []                                            # (block row, block col, values)
