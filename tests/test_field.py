@@ -94,3 +94,34 @@ def test_other_inputs_rejected():
         sample_ou(10, -0.1, 1.0)
     with pytest.raises(ParameterError, match="sigma_k"):
         S_KK(1.0, 1.0, 0.0)
+
+
+@pytest.mark.parametrize("xc, dx", [(1.0, 0.05), (0.3, 0.2), (5.0, 0.5)])
+def test_aliased_spectrum_is_the_sum_over_aliases(xc, dx):
+    """The closed form of S_KK_aliased against a direct sum of Eq. (2) over the aliases
+    kappa + 2 m pi/dx (|m| <= 200000; the tail beyond is below 1e-6 relative), and its
+    small-dx limit, Eq. (2) itself."""
+    from trackvib.field import S_KK_aliased
+    kN = np.pi / dx
+    kappa = np.linspace(0.0, kN, 7)
+    m = np.arange(-200000, 200001)
+    direct = S_KK(kappa[:, None] + 2 * m * kN, xc).sum(axis=1)
+    assert np.allclose(S_KK_aliased(kappa, xc, dx), direct, rtol=1e-5, atol=0)
+    # the variance of the sampled field: the integral over one Nyquist band is sigma_k^2
+    from scipy.integrate import quad
+    assert quad(lambda k: S_KK_aliased(k, xc, dx), -kN, kN, epsrel=1e-12)[0] == pytest.approx(1.0, rel=1e-10)
+    # dx -> 0 at fixed kappa: Eq. (2)
+    assert S_KK_aliased(0.7, xc, 1e-4) == pytest.approx(float(S_KK(0.7, xc)), rel=1e-6)
+
+
+def test_periodogram_near_nyquist_follows_the_aliased_spectrum():
+    """Sampled fields: near the Nyquist wavenumber the averaged periodogram follows the
+    aliased spectrum, not Eq. (2) (which is ~2.5x smaller there for xc = 1, dx = 0.05)."""
+    from trackvib.field import S_KK_aliased, empirical_spectrum
+    xc, dx = 1.0, 0.05
+    k = sample_ou(2048, dx, xc, 1.0, size=200, seed=7)
+    kappa, S = empirical_spectrum(k, dx)
+    band = kappa > 0.8 * np.pi / dx
+    ratio = S[band].mean() / S_KK_aliased(kappa[band], xc, dx).mean()
+    assert abs(ratio - 1) < 0.02          # 200 x ~200 ordinates: statistical error ~0.5 %
+    assert S[band].mean() / S_KK(kappa[band], xc).mean() > 2.0

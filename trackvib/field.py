@@ -25,7 +25,7 @@ import numpy as np
 
 from .params import ParameterError, check_positive
 
-__all__ = ["C_kk", "S_KK", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou",
+__all__ = ["C_kk", "S_KK", "S_KK_aliased", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou",
            "empirical_covariance", "empirical_spectrum"]
 
 SPECTRUM_READINGS = ("consistent", "as-printed")
@@ -53,6 +53,30 @@ def S_KK(kappa, xc, sigma_k=1.0):
     xc, sigma_k = _positive_array("xc", xc), _positive_array("sigma_k", sigma_k)
     kappa = np.asarray(kappa, dtype=float)
     return xc / np.pi * sigma_k ** 2 / (1.0 + (xc * kappa) ** 2)
+
+
+def S_KK_aliased(kappa, xc, dx, sigma_k=1.0):
+    r"""Eq. (2) as seen on the grid :math:`x_j = j\Delta x`: the aliased spectrum
+    :math:`\sum_{m=-\infty}^{\infty} S_{KK}(\kappa + 2m\kappa_N)`, :math:`\kappa_N = \pi/\Delta x`.
+
+    A sampled field cannot tell the wavenumbers :math:`\kappa + 2m\kappa_N` apart, so its
+    spectrum on :math:`|\kappa| \le \kappa_N` is the sum over all of them.  For the
+    Lorentzian (2) the sum has the closed form of the AR(1) spectrum,
+
+    .. math::
+
+       \sum_m S_{KK}(\kappa + 2m\kappa_N) = \frac{\Delta x\,\sigma_k^2}{2\pi}\,
+       \frac{1 - \rho^2}{1 - 2\rho\cos\kappa\Delta x + \rho^2},\qquad \rho = e^{-\Delta x/x_c}
+
+    (the Fourier series of :math:`\sigma_k^2\rho^{|j|}`, Eq. 1 on the grid) [(N/m^2)^2 m].
+    It tends to Eq. (2) as :math:`\Delta x \to 0` at fixed :math:`\kappa`.
+    """
+    xc, sigma_k = _positive_array("xc", xc), _positive_array("sigma_k", sigma_k)
+    dx = _positive_array("dx", dx)
+    kappa = np.asarray(kappa, dtype=float)
+    rho = np.exp(-dx / xc)
+    return (dx * sigma_k ** 2 / (2 * np.pi) * (-np.expm1(-2 * dx / xc))
+            / (1.0 - 2.0 * rho * np.cos(kappa * dx) + rho ** 2))
 
 
 def S_KK_moving(omega, v, xc, sigma_k=1.0, reading="consistent"):
