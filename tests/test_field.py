@@ -96,6 +96,37 @@ def test_other_inputs_rejected():
         S_KK(1.0, 1.0, 0.0)
 
 
+@pytest.mark.parametrize("xc, dx", [(1.0, 0.05), (0.3, 0.2), (5.0, 0.5)])
+def test_aliased_spectrum_is_the_sum_over_aliases(xc, dx):
+    """The closed form of S_KK_aliased against a direct sum of Eq. (2) over the aliases
+    kappa + 2 m pi/dx (|m| <= 200000; the tail beyond is below 1e-6 relative), and its
+    small-dx limit, Eq. (2) itself."""
+    from trackvib.field import S_KK_aliased
+    kN = np.pi / dx
+    kappa = np.linspace(0.0, kN, 7)
+    m = np.arange(-200000, 200001)
+    direct = S_KK(kappa[:, None] + 2 * m * kN, xc).sum(axis=1)
+    assert np.allclose(S_KK_aliased(kappa, xc, dx), direct, rtol=1e-5, atol=0)
+    # the variance of the sampled field: the integral over one Nyquist band is sigma_k^2
+    from scipy.integrate import quad
+    assert quad(lambda k: S_KK_aliased(k, xc, dx), -kN, kN, epsrel=1e-12)[0] == pytest.approx(1.0, rel=1e-10)
+    # dx -> 0 at fixed kappa: Eq. (2)
+    assert S_KK_aliased(0.7, xc, 1e-4) == pytest.approx(float(S_KK(0.7, xc)), rel=1e-6)
+
+
+def test_periodogram_near_nyquist_follows_the_aliased_spectrum():
+    """Sampled fields: near the Nyquist wavenumber the averaged periodogram follows the
+    aliased spectrum, not Eq. (2) (which is ~2.5x smaller there for xc = 1, dx = 0.05)."""
+    from trackvib.field import S_KK_aliased, empirical_spectrum
+    xc, dx = 1.0, 0.05
+    k = sample_ou(2048, dx, xc, 1.0, size=200, seed=7)
+    kappa, S = empirical_spectrum(k, dx)
+    band = kappa > 0.8 * np.pi / dx
+    ratio = S[band].mean() / S_KK_aliased(kappa[band], xc, dx).mean()
+    assert abs(ratio - 1) < 0.02          # 200 x ~200 ordinates: statistical error ~0.5 %
+    assert S[band].mean() / S_KK(kappa[band], xc).mean() > 2.0
+
+
 XC = 5.0
 
 
@@ -113,7 +144,7 @@ def test_sampler_spectrum_eq2():
     h = 0.25
     x = field.ou_window(4096, h, XC, size=200, seed=12)
     kappa, S = field.empirical_spectrum(x, h)
-    ref = field.ar1_spectrum(kappa, h, XC)
+    ref = field.S_KK_aliased(kappa, XC, h)
     # band-averaged periodogram: each bin of each realisation is ~exponential, so the mean
     # of N of them has relative standard error 1/sqrt(N); allow 4 of those
     edges = np.geomspace(0.1, 6.0, 9)
@@ -123,8 +154,8 @@ def test_sampler_spectrum_eq2():
         assert abs(S[sel].mean() / ref[sel].mean() - 1) < tol
     # the grid spectrum is Eq. (2) folded into the band; it tends to Eq. (2) as h -> 0
     k = np.linspace(0.0, 2.0, 50)
-    assert np.allclose(field.ar1_spectrum(k, 1e-3, XC), field.S_KK(k, XC), rtol=1e-4)
-    assert np.all(field.ar1_spectrum(k, 0.25, XC) >= field.S_KK(k, XC) * (1 - 1e-12))
+    assert np.allclose(field.S_KK_aliased(k, XC, 1e-3), field.S_KK(k, XC), rtol=1e-4)
+    assert np.all(field.S_KK_aliased(k, XC, 0.25) >= field.S_KK(k, XC) * (1 - 1e-12))
 
 
 def test_sampler_deterministic_and_independent_of_windowing():

@@ -19,7 +19,7 @@ The sampler (:class:`OUStream`) is exact on a uniform grid: the OU field is a fi
 autoregression, :math:`\hat k_{j+1} = \rho\hat k_j + \sigma_k\sqrt{1-\rho^2}\,\epsilon_j`,
 :math:`\rho = e^{-\Delta x/x_c}`, started from the stationary distribution.  :func:`sample_ou`
 draws its innovations from one generator; :func:`ou_window` is the position-indexed field of
-the Monte Carlo simulation, and :func:`ar1_spectrum` the spectrum of the sampled field.
+the Monte Carlo simulation; :func:`S_KK_aliased` is the spectrum of the sampled field.
 """
 from __future__ import annotations
 
@@ -30,8 +30,8 @@ from scipy.signal import lfilter
 
 from .params import ParameterError, check_positive
 
-__all__ = ["C_kk", "S_KK", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou", "OUStream",
-           "SeededInnovations", "ou_window", "ar1_spectrum", "FIELD_BLOCK",
+__all__ = ["C_kk", "S_KK", "S_KK_aliased", "S_KK_moving", "SPECTRUM_READINGS", "sample_ou",
+           "OUStream", "SeededInnovations", "ou_window", "FIELD_BLOCK",
            "empirical_covariance", "empirical_spectrum"]
 
 SPECTRUM_READINGS = ("consistent", "as-printed")
@@ -59,6 +59,30 @@ def S_KK(kappa, xc, sigma_k=1.0):
     xc, sigma_k = _positive_array("xc", xc), _positive_array("sigma_k", sigma_k)
     kappa = np.asarray(kappa, dtype=float)
     return xc / np.pi * sigma_k ** 2 / (1.0 + (xc * kappa) ** 2)
+
+
+def S_KK_aliased(kappa, xc, dx, sigma_k=1.0):
+    r"""Eq. (2) as seen on the grid :math:`x_j = j\Delta x`: the aliased spectrum
+    :math:`\sum_{m=-\infty}^{\infty} S_{KK}(\kappa + 2m\kappa_N)`, :math:`\kappa_N = \pi/\Delta x`.
+
+    A sampled field cannot tell the wavenumbers :math:`\kappa + 2m\kappa_N` apart, so its
+    spectrum on :math:`|\kappa| \le \kappa_N` is the sum over all of them.  For the
+    Lorentzian (2) the sum has the closed form of the AR(1) spectrum,
+
+    .. math::
+
+       \sum_m S_{KK}(\kappa + 2m\kappa_N) = \frac{\Delta x\,\sigma_k^2}{2\pi}\,
+       \frac{1 - \rho^2}{1 - 2\rho\cos\kappa\Delta x + \rho^2},\qquad \rho = e^{-\Delta x/x_c}
+
+    (the Fourier series of :math:`\sigma_k^2\rho^{|j|}`, Eq. 1 on the grid) [(N/m^2)^2 m].
+    It tends to Eq. (2) as :math:`\Delta x \to 0` at fixed :math:`\kappa`.
+    """
+    xc, sigma_k = _positive_array("xc", xc), _positive_array("sigma_k", sigma_k)
+    dx = _positive_array("dx", dx)
+    kappa = np.asarray(kappa, dtype=float)
+    rho = np.exp(-dx / xc)
+    return (dx * sigma_k ** 2 / (2 * np.pi) * (-np.expm1(-2 * dx / xc))
+            / (1.0 - 2.0 * rho * np.cos(kappa * dx) + rho ** 2))
 
 
 def S_KK_moving(omega, v, xc, sigma_k=1.0, reading="consistent"):
@@ -117,16 +141,6 @@ def sample_ou(n, dx, xc, sigma_k=1.0, size=None, seed=None):
 #: forward / backward field innovations come in blocks of this many grid points, each from
 #: its own seeded generator (so the field does not depend on the chunking or domain size)
 FIELD_BLOCK = 1 << 12
-
-
-def ar1_spectrum(kappa, h, xc, sigma_k=1.0):
-    r"""Two-sided spectrum of the OU field *sampled* on a grid of spacing h (AR(1)),
-    :math:`S_h(\kappa) = \frac{h}{2\pi}\frac{\sigma_k^2(1-\rho^2)}{1-2\rho\cos\kappa h+\rho^2}`,
-    :math:`|\kappa| \le \pi/h`, :math:`\rho = e^{-h/x_c}`: Eq. (2) folded (aliased) into the
-    grid's band; it tends to Eq. (2) as :math:`h \to 0`."""
-    rho = math.exp(-h / xc)
-    kappa = np.asarray(kappa, float)
-    return h / (2 * np.pi) * sigma_k ** 2 * (1 - rho ** 2) / (1 - 2 * rho * np.cos(kappa * h) + rho ** 2)
 
 
 class SeededInnovations:

@@ -18,7 +18,7 @@ from ..fem.assembly import BANDWIDTH, assemble, to_banded
 from ..fem.boundary import dynamic_stiffness, localised_boundary
 from ..fem.elements import linear_gram
 from ..fem.periodic import quasi_static
-from ..field import ar1_spectrum
+from ..field import S_KK_aliased
 from ..params import ParameterError, Track, check_positive
 from .setup import Setup
 
@@ -45,7 +45,7 @@ def first_order_sigma(track: Track, v: float, xc: float, setup: Setup, time: str
 
     Switches (to separate the discretisation errors): ``time`` "newmark" (mapped
     frequency) or "exact"; ``field`` "grid" (the sampled field, AR(1) spectrum
-    :func:`ar1_spectrum` on :math:`|\kappa| \le \pi/h`, linear interpolation, exactly as
+    :func:`~trackvib.field.S_KK_aliased` on :math:`|\kappa| \le \pi/h`, linear interpolation, exactly as
     simulated) or "exact" (Eq. 2 and the analytic harmonic, :math:`\kappa \le \pi/L_e`);
     ``boundary`` "localised" (as simulated) or "exact" (:math:`S(\omega)` at every
     frequency).  Quadrature: ``panels`` x ``nodes`` Gauss points in
@@ -103,7 +103,7 @@ def first_order_sigma(track: Track, v: float, xc: float, setup: Setup, time: str
 
     def spectrum(kappa):
         if field == "grid":
-            return ar1_spectrum(kappa, h, xc)
+            return S_KK_aliased(kappa, xc, h)
         return xc / np.pi / (1.0 + (xc * kappa) ** 2)
 
     def integrate(th, wt):
