@@ -230,6 +230,11 @@ def _add_sigma(sub):
     p.add_argument("--method", choices=("exact", "pointloads"), default="exact",
                    help="H_USK by the closed-form convolution (default) or the paper's point "
                         "loads, Eqs. (14), (20), (27)")
+    p.add_argument("--order", type=int, choices=(1, 2), default=1,
+                   help="1 (default): first order only; 2: also the second-order coefficients "
+                        "c2_z, c2_u of sigma/sigma_1 - 1 = c2 V^2 (about the ensemble mean), "
+                        "the P-SAM's c2_z_psam, c2_u_psam (harmonic of amplitude sqrt(2) V kbar) "
+                        "and mean_shift_u = E[u_2]/(V^2 u_bar(0)); subcritical speeds only")
     return p
 
 
@@ -241,6 +246,14 @@ def _run_sigma(args):
             raise ParameterError(f"--v must be > 0 m/s, got {v!r}")
     if not args.xc > 0:
         raise ParameterError(f"--xc must be > 0 m, got {args.xc!r}")
+    vcr0 = track.vcr
+    if args.order == 2:
+        over = [v for v in args.v if not v < vcr0]
+        if over:
+            raise ParameterError(
+                f"--v {over[0]:g}: --order 2 needs speeds below the critical velocity "
+                f"v_cr = {vcr0:.6g} m/s (the second-order expansion is about the decaying "
+                "subcritical quasi-static state); drop the supercritical speeds or use --order 1")
     sz, su, info = sigma_bar(track, args.v, args.xc, method=args.method, return_info=True)
     sup = [bool(s) for s in info["supercritical"]]
     vcr = float(info["vcr"])
@@ -255,6 +268,18 @@ def _run_sigma(args):
              f"{'v [m/s]':<10} {'sigma_z_bar [m^3/N]':>20} {'sigma_u_bar [m^3/N]':>20}"]
     lines += [f"{v:<10g} {z:>20.9e} {u:>20.9e}" + ("  (v >= v_cr)" if s else "")
               for v, z, u, s in zip(args.v, obj["sigma_z_bar"], obj["sigma_u_bar"], sup)]
+    if args.order == 2:
+        from .second_order import coefficients
+        res = [coefficients(track, v, args.xc).as_dict() for v in args.v]
+        keys = ("c2_z", "c2_u", "c2_z_psam", "c2_u_psam", "mean_shift_u")
+        for k in keys:
+            obj[k] = [float(r[k]) for r in res]
+        obj["order"] = 2
+        lines.append("second order (sigma/sigma_1 - 1 = c2 V^2; P-SAM: harmonic sqrt(2) V kbar; "
+                     "mean shift E[u_2]/(V^2 u_bar(0)))")
+        lines.append(f"{'v [m/s]':<10}" + "".join(f"{k:>14}" for k in keys))
+        lines += [f"{v:<10g}" + "".join(f"{r[k]:>14.6f}" for k in keys)
+                  for v, r in zip(args.v, res)]
     _emit(args, obj, lines)
 
 
@@ -271,6 +296,7 @@ EXAMPLES = """examples:
   python -m trackvib vcr --preset fig9 --EI 1e5
   python -m trackvib quasistatic --v 50 --x -2 0 2 --json
   python -m trackvib sigma --v 25 50 75 --xc 5 --json
+  python -m trackvib sigma --v 50 93 --xc 5 --order 2 --json
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
 

@@ -1,0 +1,195 @@
+r"""The variance of the random-track response to fourth order in V, and the P-SAM's share of it.
+
+For the Gaussian field :math:`\varepsilon(x) = \int e^{-i\kappa x}\,dZ(\kappa)`,
+:math:`E[dZ(\kappa)\,dZ^*(\kappa')] = S(\kappa)\delta(\kappa-\kappa')\,d\kappa\,d\kappa'`,
+:math:`S = V^2\hat s`, :math:`\hat s(\kappa) = (x_c/\pi)/(1 + x_c^2\kappa^2)` (Eq. 2 divided by
+:math:`\bar k^2`), and the symmetrised Volterra kernels :math:`H_n` of
+:mod:`trackvib.volterra`, Isserlis' theorem gives (the chapter *The total standard deviation
+to second order* derives the factors)
+
+.. math::
+
+   \sigma^2 = V^2 I_1 + V^4\,(2 I_2 + 6 I_3) + O(V^6),\qquad
+   I_1 = \int \hat s\,|H_1|^2, \quad
+   I_2 = \iint \hat s\hat s\,|H_2(\kappa,\kappa')|^2, \quad
+   I_3 = \mathrm{Re}\iint \hat s\hat s\,H_1(\kappa)H_3^*(\kappa,\kappa',-\kappa'),
+
+about the ensemble mean :math:`\bar u + E[u_2]`, :math:`E[u_2] = V^2\int\hat s\,H_2(\kappa,-\kappa)`.
+So :math:`\sigma/\sigma_1 - 1 = c_2V^2 + O(V^4)` with :math:`c_2 = (I_2 + 3I_3)/I_1`.
+
+The P-SAM applies one harmonic :math:`\bar k(1 + \sqrt2 V\cos\kappa x)` at a time and records
+the mean square about the quasi-static state; to the same order its estimate is
+:math:`\sigma^2_{P} = V^2 I_1 + V^4 P` with
+:math:`P = \tfrac12\int\hat s\,[2|H_2(\kappa,-\kappa)|^2 + |H_2(\kappa,\kappa)|^2
++ 6\,\mathrm{Re}\,H_1H_3^*(\kappa,\kappa,-\kappa)]`, so :math:`c_{2,P} = P/(2I_1)`.
+
+Quadrature: with :math:`\kappa = \tan\theta/x_c`, :math:`\hat s\,d\kappa = d\theta/\pi` on
+:math:`(-\pi/2, \pi/2)`; the symmetries :math:`H_n(-\boldsymbol\kappa) = H_n(\boldsymbol\kappa)^*`
+and the symmetry of :math:`H_3` fold the domains onto :math:`\theta > 0`, where Gauss--Legendre
+rules of ``n`` nodes per half-range (``n2`` for the inner variable) are used.  The kernels are
+exact (closed form), so these are the only discretisation parameters.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .params import ParameterError, Track
+from .quasistatic import critical_velocity, u_bar
+from .volterra import Waves, green_waves, quasistatic_waves, step
+
+__all__ = ["SecondOrder", "coefficients", "c2", "theta_rule", "DEFAULT_N"]
+
+#: (panels, Gauss-Legendre nodes per panel) of the outer and the inner theta rule: 1e-4
+#: relative or better at the verification speeds (benchmarks/bench_second_order.py doubles them)
+DEFAULT_N = ((10, 6), (10, 6))
+
+
+def theta_rule(n: int, xc: float, edges=None):
+    r"""Nodes :math:`\kappa_i = \tan\theta_i/x_c` and weights :math:`w_i/\pi` of a composite
+    Gauss-Legendre rule on :math:`0 < \theta < \pi/2` (``n`` nodes per panel, panel edges
+    ``edges``, default one panel), so that
+    :math:`\int_0^\infty \hat s f\,d\kappa \approx \sum_i w_i f(\kappa_i)`."""
+    t, w = np.polynomial.legendre.leggauss(int(n))
+    edges = np.array([0.0, np.pi / 2]) if edges is None else np.asarray(edges, float)
+    a, b = edges[:-1, None], edges[1:, None]
+    th = (a + b) / 2 + (b - a) / 2 * t
+    wt = (b - a) / 2 * w / np.pi
+    return np.tan(th.ravel()) / xc, wt.ravel()
+
+
+@dataclass
+class SecondOrder:
+    """Second-order results at one speed (the integrals per unit V^2 / V^4)."""
+    v: float
+    xc: float
+    I1_z: float
+    I1_u: float
+    I2_z: float
+    I2_u: float
+    I3_z: float
+    I3_u: float
+    P_z: float
+    P_u: float
+    mean_u2: float            # E[u_2(0)] / V^2 [m]
+    ubar0: float              # u_bar(0) [m]
+    n: tuple
+
+    @property
+    def c2_z(self):
+        return (self.I2_z + 3 * self.I3_z) / self.I1_z
+
+    @property
+    def c2_u(self):
+        return (self.I2_u + 3 * self.I3_u) / self.I1_u
+
+    @property
+    def c2_z_psam(self):
+        return self.P_z / (2 * self.I1_z)
+
+    @property
+    def c2_u_psam(self):
+        return self.P_u / (2 * self.I1_u)
+
+    @property
+    def mean_shift_u(self):
+        """E[u_2(0)] / (V^2 u_bar(0)), dimensionless."""
+        return self.mean_u2 / self.ubar0
+
+    def as_dict(self) -> dict:
+        return {"c2_z": self.c2_z, "c2_u": self.c2_u, "c2_z_psam": self.c2_z_psam,
+                "c2_u_psam": self.c2_u_psam, "mean_shift_u": self.mean_shift_u}
+
+
+def _check(track: Track, v, xc):
+    if not (np.isfinite(v) and v > 0):
+        raise ParameterError(f"v must be > 0 [m/s], got {v!r}")
+    if not (np.isfinite(xc) and xc > 0):
+        raise ParameterError(f"xc must be > 0 [m], got {xc!r}")
+    vcr = critical_velocity(track)
+    if not v < vcr:
+        raise ParameterError(
+            f"v = {v:g} m/s is not below the critical velocity v_cr = {vcr:.6g} m/s: the "
+            "second-order theory needs the subcritical, decaying quasi-static state")
+
+
+def _rule(xc, spec):
+    panels, nodes = int(spec[0]), int(spec[1])
+    if panels < 1 or nodes < 2:
+        raise ParameterError(f"n: at least 1 panel of 2 nodes, got {spec!r}")
+    return theta_rule(nodes, xc, np.linspace(0.0, np.pi / 2, panels + 1))
+
+
+def coefficients(track: Track, v: float, xc: float, n=DEFAULT_N) -> SecondOrder:
+    r"""The integrals :math:`I_1, I_2, I_3, P` and :math:`E[u_2]` for z and u(0) at speed ``v``
+    (subcritical), correlation length ``xc``.  ``n = ((panels, nodes), (panels, nodes))``:
+    the composite Gauss-Legendre rules in :math:`\theta` of the outer variable
+    :math:`\kappa` and the inner :math:`\kappa'` (:func:`panel_edges`)."""
+    _check(track, float(v), float(xc))
+    try:
+        (p1, m1), (p2, m2) = n
+    except (TypeError, ValueError):
+        raise ParameterError(f"n must be ((panels, nodes), (panels, nodes)), got {n!r}") from None
+    k, w = _rule(xc, (p1, m1))            # outer, kappa > 0
+    kq, wq = _rule(xc, (p2, m2))          # inner, kappa' > 0
+    n1, n2 = k.size, kq.size
+    h0 = quasistatic_waves(track, v)
+    gA, gmA, g0 = green_waves(track, v, k * v), green_waves(track, v, -k * v), green_waves(track, v, 0.0)
+    gB, gmB = green_waves(track, v, kq * v), green_waves(track, v, -kq * v)
+    # first order at the outer and inner nodes (both signs of the inner one)
+    hA, zA = step(track, v, k * v, h0.broadcast(k.shape), k, gA)
+    hB, zB = step(track, v, kq * v, h0.broadcast(kq.shape), kq, gB)
+    hmB, _ = step(track, v, -kq * v, h0.broadcast(kq.shape), -kq, gmB)
+    u1, z1 = hA.at0(), zA
+    # the P-SAM's diagonal terms: H2(k, -k), H2(k, k), H3(k, k, -k)
+    hAm, zAm = step(track, v, 0.0 * k, hA, -k, g0)               # (k, -k)
+    hmA, _ = step(track, v, -k * v, h0.broadcast(k.shape), -k, gmA)
+    hmAA, zmAA = step(track, v, 0.0 * k, hmA, k, g0)             # (-k, k)
+    hAA, zAA = step(track, v, 2 * k * v, hA, k)                  # (k, k)
+    u2m, z2m = (hAm.at0() + hmAA.at0()) / 2, (zAm + zmAA) / 2
+    u2p, z2p = hAA.at0(), zAA
+    d3 = [step(track, v, k * v, h, kap, gA) for h, kap in ((hAA, -k), (hAm, k), (hmAA, k))]
+    u3d = sum(h.at0() for h, _ in d3) / 3
+    z3d = sum(z for _, z in d3) / 3
+    # second order on the grid (k, k'), k' = +-kq: the four orderings with k first or second
+    S = (n1, n2)
+    A, B = np.broadcast_to(k[:, None], S), np.broadcast_to(kq[None, :], S)
+    hA2 = Waves(hA.sb[:, None], hA.cb[:, None], hA.sf[:, None], hA.cf[:, None]).broadcast(S)
+    hB2, hmB2 = hB.broadcast(S), hmB.broadcast(S)
+    gp, gm = green_waves(track, v, (A + B) * v), green_waves(track, v, (A - B) * v)
+    hAB, zAB = step(track, v, (A + B) * v, hA2, B, gp)
+    hAmB, zAmB = step(track, v, (A - B) * v, hA2, -B, gm)
+    hBA, zBA = step(track, v, (A + B) * v, hB2, A, gp)
+    hmBA, zmBA = step(track, v, (A - B) * v, hmB2, A, gm)
+    U2p, Z2p = (hAB.at0() + hBA.at0()) / 2, (zAB + zBA) / 2     # H2(k, k')
+    U2n, Z2n = (hAmB.at0() + hmBA.at0()) / 2, (zAmB + zmBA) / 2  # H2(k, -k')
+    # third order H3(k, k', -k'): six orderings, all ending at the frequency k v;
+    # (k', -k') and (-k', k') depend on k' only
+    hBmB, _ = step(track, v, 0.0 * kq, hB, -kq, g0)
+    hmBB, _ = step(track, v, 0.0 * kq, hmB, kq, g0)
+    lasts = [(hAB, -B), (hAmB, B), (hBA, -B), (hmBA, B), (hBmB.broadcast(S), A),
+             (hmBB.broadcast(S), A)]
+    g3 = (gA[0][:, None], gA[1][:, None])
+    t3 = [step(track, v, A * v, h, kap, g3) for h, kap in lasts]
+    U3 = sum(h.at0() for h, _ in t3) / 6
+    Z3 = sum(z for _, z in t3) / 6
+    W = w[:, None] * wq[None, :]
+    out = {}
+    for name, h1, h2m, h2p, h3d, g2p, g2n, g3 in (
+            ("z", z1, z2m, z2p, z3d, Z2p, Z2n, Z3), ("u", u1, u2m, u2p, u3d, U2p, U2n, U3)):
+        out["I1_" + name] = 2 * float(np.sum(w * np.abs(h1) ** 2))
+        out["I2_" + name] = 2 * float(np.sum(W * (np.abs(g2p) ** 2 + np.abs(g2n) ** 2)))
+        out["I3_" + name] = 4 * float(np.sum(W * (h1[:, None] * g3.conj()).real))
+        out["P_" + name] = float(np.sum(w * (2 * np.abs(h2m) ** 2 + np.abs(h2p) ** 2
+                                             + 6 * (h1 * h3d.conj()).real)))
+    mean_u2 = 2 * float(np.sum(w * u2m.real))
+    return SecondOrder(v=float(v), xc=float(xc), mean_u2=mean_u2,
+                       ubar0=float(u_bar(track, v, 0.0)), n=((p1, m1), (p2, m2)), **out)
+
+
+def c2(track: Track, v: float, xc: float, n=DEFAULT_N):
+    r"""``(c2_z, c2_u)``: :math:`\sigma/\sigma_1 - 1 = c_2V^2 + O(V^4)` for the vehicle and the
+    beam at :math:`\tilde x = 0`, about the ensemble mean (see :func:`coefficients`)."""
+    r = coefficients(track, v, xc, n)
+    return r.c2_z, r.c2_u

@@ -1,0 +1,109 @@
+r"""Where the first-order method is good enough: the validity map of the second-order theory.
+
+With :math:`\sigma = \sigma_1(1 + c_2V^2)` (:mod:`trackvib.second_order`), the first-order
+value :math:`\sigma_1` is within a fraction :math:`\eta` of the total :math:`\sigma` while
+
+.. math::
+
+   \frac{|\sigma_1 - \sigma|}{\sigma} = \frac{|c_2|V^2}{1 + c_2V^2} \le \eta
+   \iff V \le V_\eta = \sqrt{\frac{\eta}{|c_2|\,(1 - \operatorname{sign}(c_2)\,\eta)}} .
+
+:func:`validity_map` evaluates :math:`c_2` (vehicle and beam) against :math:`v/v_{cr}` for the
+parameter-study tracks of Figs. 9-10 (the supports of the text, EI = 1e5, 1e7, 1e9 N m^2) at
+one correlation length, and :func:`store` writes it to ``book/data/second_order_validity.json``
+with the code and package versions (``python -m trackvib.validity``).
+"""
+from __future__ import annotations
+
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .params import ParameterError
+from .presets import preset
+from .second_order import DEFAULT_N, coefficients
+
+__all__ = ["v_max", "map_tracks", "validity_map", "store", "load", "DATA_FILE", "RATIOS", "XC",
+           "ETA"]
+
+#: the parameter-study tracks: (preset, EI [N m^2])
+SUPPORTS = ("fig9", "fig10")
+EIS = (1e5, 1e7, 1e9)
+#: correlation length of the map [m] (the middle one of the parameter-study chapter)
+XC = 5.0
+#: speeds as fractions of the critical velocity
+RATIOS = tuple(np.round(np.linspace(0.05, 0.95, 19), 4))
+#: the tolerated first-order error
+ETA = 0.05
+DATA_FILE = Path(__file__).resolve().parent.parent / "book" / "data" / "second_order_validity.json"
+
+
+def v_max(c2, eta: float = ETA):
+    r"""Largest variation coefficient :math:`V_\eta` with the first-order :math:`\sigma_1` within
+    ``eta`` of :math:`\sigma = \sigma_1(1 + c_2V^2)` (infinite for :math:`c_2 = 0`)."""
+    if not 0 < eta < 1:
+        raise ParameterError(f"eta must satisfy 0 < eta < 1, got {eta!r}")
+    c2 = np.asarray(c2, float)
+    with np.errstate(divide="ignore"):
+        return np.sqrt(eta / (np.abs(c2) * (1 - np.sign(c2) * eta)))
+
+
+def map_tracks():
+    """``[(label, Track)]`` of the map."""
+    return [(f"{name}, EI = {EI:.0e}", preset(name).replace(EI=EI))
+            for name in SUPPORTS for EI in EIS]
+
+
+def validity_map(ratios=RATIOS, xc: float = XC, n=DEFAULT_N, progress: bool = False) -> dict:
+    """c2_z, c2_u (shape (tracks, speeds)) and the speeds for :func:`map_tracks`."""
+    tracks = map_tracks()
+    ratios = np.asarray(ratios, float)
+    c2z = np.empty((len(tracks), ratios.size))
+    c2u = np.empty_like(c2z)
+    speeds = np.empty_like(c2z)
+    it = [(i, j) for i in range(len(tracks)) for j in range(ratios.size)]
+    if progress:
+        from tqdm import tqdm
+        it = tqdm(it, desc="validity map")
+    for i, j in it:
+        tr = tracks[i][1]
+        v = float(ratios[j] * tr.vcr)
+        r = coefficients(tr, v, xc, n)
+        c2z[i, j], c2u[i, j], speeds[i, j] = r.c2_z, r.c2_u, v
+    return {"labels": [t[0] for t in tracks], "vcr": [t[1].vcr for t in tracks],
+            "ratios": ratios.tolist(), "xc": xc, "eta": ETA, "n": [list(a) for a in n],
+            "v": speeds.tolist(), "c2_z": c2z.tolist(), "c2_u": c2u.tolist()}
+
+
+def store(path=DATA_FILE, progress: bool = True) -> dict:
+    """Compute the map and write it (with how it was made) to ``path``."""
+    import scipy
+    from . import __version__
+    t0 = time.perf_counter()
+    data = validity_map(progress=progress)
+    data["seconds"] = time.perf_counter() - t0
+    data["made_by"] = {"command": "python -m trackvib.validity", "trackvib": __version__,
+                       "numpy": np.__version__, "scipy": scipy.__version__,
+                       "python": platform.python_version()}
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=1) + "\n")
+    return data
+
+
+def load(path=DATA_FILE) -> dict:
+    """The stored map, with numpy arrays for the numbers."""
+    data = json.loads(Path(path).read_text())
+    for k in ("v", "c2_z", "c2_u", "ratios"):
+        data[k] = np.asarray(data[k])
+    return data
+
+
+if __name__ == "__main__":          # python -m trackvib.validity [path]
+    out = store(*(sys.argv[1:2] or [DATA_FILE]))
+    print(f"validity map: {len(out['labels'])} tracks x {len(out['ratios'])} speeds "
+          f"in {out['seconds']:.1f} s")
