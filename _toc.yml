@@ -21,6 +21,7 @@ parts:
     chapters:
       - file: book/periodic
       - file: book/montecarlo
+      - file: book/second_order
   - caption: The reproduction report
     chapters:
       - file: book/report

@@ -61,3 +61,17 @@ def test_fem_form_row():
     import re
     p, q = (float(x) for x in re.findall(r"Le\^([0-9.]+)", row["ours"]))
     assert 1.8 < p < 2.2 and q > 3.5
+
+
+def test_second_order_rows_and_verdicts():
+    from trackvib.second_order import coefficients
+    assert report.second_order_verdict(1.0, 1.05) == "agree"
+    assert report.second_order_verdict(1.0, 0.6) == "partly"
+    assert report.second_order_verdict(-1.0, 0.2) == "disagree"
+    assert report.second_order_verdict(-0.4, -0.02) == "disagree"
+    (row,) = report.second_order_rows(speeds=(75.0,))
+    r = coefficients(tv.preset("verification"), 75.0, 5.0)
+    assert f"{r.c2_z:.3f}" in row["ours"] and f"{r.c2_u_psam:.3f}" in row["ours"]
+    assert row["verdict"] == min((report.second_order_verdict(r.c2_z, r.c2_z_psam),
+                                  report.second_order_verdict(r.c2_u, r.c2_u_psam)),
+                                 key=("disagree", "partly", "agree").index)

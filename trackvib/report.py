@@ -12,9 +12,11 @@ import numpy as np
 from . import paper
 from .presets import preset
 from .quasistatic import critical_velocity
+from .second_order import coefficients
 
 __all__ = ["AGREE_PP", "PARTLY_PP", "verdict_pp", "vcr_rows", "table_rows", "claim_rows",
-           "spectrum_rows", "quasistatic_rows", "fig8_rows", "fem_form_rows", "statement_rows", "montecarlo_rows", "markdown"]
+           "spectrum_rows", "quasistatic_rows", "fig8_rows", "fem_form_rows", "statement_rows", "montecarlo_rows",
+           "second_order_rows", "second_order_verdict", "markdown"]
 
 #: a table cell agrees if |ours - paper| <= AGREE_PP %-points, partly if <= PARTLY_PP
 AGREE_PP, PARTLY_PP = 1.0, 3.0
@@ -256,9 +258,44 @@ def statement_rows(checks: dict) -> list[dict]:
     return rows
 
 
-def montecarlo_rows(runs: dict, psam_sigma: dict, sz_p: float) -> list[dict]:
+#: speeds of the second-order rows [m/s] (the verification speeds)
+SECOND_ORDER_SPEEDS = (25.0, 50.0, 75.0, 93.0, 100.0)
+
+
+def second_order_verdict(c2: float, c2_psam: float) -> str:
+    """agree: the P-SAM's small-V coefficient within 10 % of the total one; partly: the same
+    sign and within a factor of 2; disagree otherwise."""
+    r = c2_psam / c2
+    return "agree" if abs(r - 1) <= 0.1 else ("partly" if 0.5 <= r <= 2.0 else "disagree")
+
+
+def second_order_rows(track=None, xc: float = 5.0, speeds=SECOND_ORDER_SPEEDS) -> list[dict]:
+    """"P-SAM vs total sigma (second order)": the P-SAM's coefficient (harmonic with the field's
+    variance) against the exact second-order coefficient of the Gaussian field, c2 of
+    sigma/sigma_1 - 1 = c2 V^2 (:mod:`trackvib.second_order`), vehicle and beam."""
+    track = preset("verification") if track is None else track
+    rows = []
+    for v in speeds:
+        r = coefficients(track, v, xc)
+        verdicts = [second_order_verdict(r.c2_z, r.c2_z_psam),
+                    second_order_verdict(r.c2_u, r.c2_u_psam)]
+        verdict = next(k for k in ("disagree", "partly", "agree") if k in verdicts)
+        rows.append(_row(f"P-SAM vs total sigma (second order), v = {v:g} m/s",
+                         "weighted P-SAM rms = estimate of the total standard deviation",
+                         f"c2 (z, u): Gaussian field {r.c2_z:.3f}, {r.c2_u:.3f}; "
+                         f"P-SAM {r.c2_z_psam:.3f}, {r.c2_u_psam:.3f} "
+                         f"(ratio {r.c2_z_psam / r.c2_z:.2f}, {r.c2_u_psam / r.c2_u:.2f})",
+                         verdict,
+                         "the P-SAM keeps only each harmonic's interaction with itself (and its own "
+                         "mean shift); the Gaussian variance is made of the interactions of "
+                         "different harmonics", "second_order"))
+    return rows
+
+
+def montecarlo_rows(runs: dict, psam_sigma: dict, sz_p: float, second_order: bool = True) -> list[dict]:
     """The P-SAM's weighted sum as an estimate of the total standard deviation (Section 2.2.2),
-    against Monte Carlo simulation of the same model (v = 50 m/s)."""
+    against Monte Carlo simulation of the same model (v = 50 m/s), followed (``second_order``)
+    by the rows of :func:`second_order_rows` for the five verification speeds."""
     rows = []
     for V, r in runs.items():
         c = r.bar("rms_z_cv")
@@ -271,6 +308,8 @@ def montecarlo_rows(runs: dict, psam_sigma: dict, sz_p: float) -> list[dict]:
                          "partly" if lo > pv else "agree",
                          "P-SAM drops the second-order interaction of different harmonics; "
                          "Monte Carlo sees it", "montecarlo"))
+    if second_order:
+        rows += second_order_rows()
     return rows
 
 

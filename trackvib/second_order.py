@@ -72,6 +72,12 @@ class SecondOrder:
     I3_u: float
     P_z: float
     P_u: float
+    Pm_z: float               # the three parts of P: mean shift, second harmonic, cross term
+    Pm_u: float
+    Ph_z: float
+    Ph_u: float
+    Pc_z: float
+    Pc_u: float
     mean_u2: float            # E[u_2(0)] / V^2 [m]
     ubar0: float              # u_bar(0) [m]
     n: tuple
@@ -181,8 +187,10 @@ def coefficients(track: Track, v: float, xc: float, n=DEFAULT_N) -> SecondOrder:
         out["I1_" + name] = 2 * float(np.sum(w * np.abs(h1) ** 2))
         out["I2_" + name] = 2 * float(np.sum(W * (np.abs(g2p) ** 2 + np.abs(g2n) ** 2)))
         out["I3_" + name] = 4 * float(np.sum(W * (h1[:, None] * g3.conj()).real))
-        out["P_" + name] = float(np.sum(w * (2 * np.abs(h2m) ** 2 + np.abs(h2p) ** 2
-                                             + 6 * (h1 * h3d.conj()).real)))
+        out["Pm_" + name] = 2 * float(np.sum(w * np.abs(h2m) ** 2))
+        out["Ph_" + name] = float(np.sum(w * np.abs(h2p) ** 2))
+        out["Pc_" + name] = 6 * float(np.sum(w * (h1 * h3d.conj()).real))
+        out["P_" + name] = out["Pm_" + name] + out["Ph_" + name] + out["Pc_" + name]
     mean_u2 = 2 * float(np.sum(w * u2m.real))
     return SecondOrder(v=float(v), xc=float(xc), mean_u2=mean_u2,
                        ubar0=float(u_bar(track, v, 0.0)), n=((p1, m1), (p2, m2)), **out)
