@@ -27,6 +27,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+#: renders the whole book: not part of the fast tier (python -m pytest -m "not slow" tests)
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[1]
 BROWSER = shutil.which("chromium") or shutil.which("chromium-browser")
 #: pages that must exist and pass (issue 6 names the intro, Table 1 and Fig. 9 pages)

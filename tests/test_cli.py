@@ -50,7 +50,16 @@ def test_quasistatic_text(capsys):
     (["vcr", "--zeta", "abc"], "--zeta"),
     (["vcr", "--m0", "0"], "m0"),
     (["vcr", "--preset", "nope"], "preset"),
-    (["quasistatic", "--v", "-1"], "--v"),
+    (["quasistatic", "--v", "-1"], "v must be >= 0"),          # the validator in params, not a CLI re-check
+    (["rms", "--v", "50", "--kappa", "0.2", "--amplitude", "1"], "0 <= A < 1"),
+    (["rms", "--v", "50", "--kappa", "0.2", "--amplitude", "-0.1"], "0 <= A < 1"),
+    (["rms", "--v", "0", "--kappa", "0.2", "--amplitude", "0.1"], "v must be > 0"),
+    (["rms", "--v", "50", "--kappa", "0", "--amplitude", "0.1"], "kappa must be > 0"),
+    (["table", "1", "--n", "1"], "n (number of wavenumbers) must be an integer >= 2"),
+    (["sigma", "--v", "-3", "--xc", "5"], "v must be > 0"),
+    (["sigma", "--v", "30", "--xc", "0"], "xc must be > 0"),
+    (["cache", "info", "--days", "3"], "--days"),
+    (["cache", "frobnicate"], "frobnicate"),
     (["quasistatic"], "--v"),
     (["quasistatic", "--v", "200", "--zeta", "0", "--beta", "0"], "critical velocity"),
     (["frobnicate"], "frobnicate"),
@@ -59,6 +68,46 @@ def test_bad_input_exit_2_one_line(capsys, argv, name):
     code, out, err = run(capsys, *argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and name in err and "Traceback" not in err
+
+
+def test_numerical_failure_exit_3_one_line(capsys, monkeypatch):
+    """A NumericalError (valid input, failed computation) exits 3, not 2, with one line."""
+    from trackvib import NumericalError, psam
+
+    def fails(*args, **kw):
+        raise NumericalError("harmonic balance did not converge with H = 40 harmonics;\n"
+                             "raise Hmax")
+    monkeypatch.setattr(psam, "single_harmonic", fails)
+    code, out, err = run(capsys, "rms", "--v", "50", "--kappa", "0.2", "--amplitude", "0.3")
+    assert code == 3 and out == ""
+    assert err.count("\n") == 1 and "did not converge" in err and "raise Hmax" in err
+
+
+def test_exit_statuses_documented(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    assert "exit status" in out and "2  bad input" in out and "3  numerical failure" in out
+
+
+def test_cache_info_clear_prune(capsys, monkeypatch, tmp_path):
+    from trackvib import cache
+    monkeypatch.setenv("TRACKVIB_CACHE", str(tmp_path))
+    now = cache.code_version()
+    (tmp_path / f"{now}-{'a' * 32}.pkl").write_bytes(b"x" * 10)          # current version
+    (tmp_path / f"{'0' * 16}-{'b' * 32}.pkl").write_bytes(b"y" * 20)     # another version
+    code, out, _ = run(capsys, "cache", "info", "--json")
+    obj = json.loads(out)
+    assert code == 0 and obj["entries"] == 2 and obj["current_entries"] == 1
+    assert obj["bytes"] == 30 and obj["other_versions"] == ["0" * 16]
+    code, out, _ = run(capsys, "cache", "prune", "--json")
+    assert code == 0 and json.loads(out)["removed"] == 1
+    assert [p.name for p in tmp_path.iterdir()] == [f"{now}-{'a' * 32}.pkl"]
+    code, out, _ = run(capsys, "cache", "prune", "--days", "0", "--json")   # unused for > 0 days
+    assert code == 0 and json.loads(out)["removed"] == 1 and not any(tmp_path.iterdir())
+    (tmp_path / f"{now}-{'c' * 32}.pkl").write_bytes(b"z")
+    code, out, _ = run(capsys, "cache", "clear")
+    assert code == 0 and "removed 1 entries" in out and not any(tmp_path.iterdir())
 
 
 def test_module_entry_point():

@@ -43,9 +43,10 @@ def test_sigma_pointloads_close_to_exact(capsys):
 
 
 @pytest.mark.parametrize("argv,word", [
-    (["sigma", "--v", "0", "--xc", "5"], "--v"),
-    (["sigma", "--v", "10", "-3", "--xc", "5"], "--v"),
-    (["sigma", "--v", "10", "--xc", "0"], "--xc"),
+    # the validators of trackvib.params (the CLI does not re-check): they name the parameter
+    (["sigma", "--v", "0", "--xc", "5"], "v must be > 0"),
+    (["sigma", "--v", "10", "-3", "--xc", "5"], "got -3.0"),
+    (["sigma", "--v", "10", "--xc", "0"], "xc must be > 0"),
     (["sigma", "--v", "10", "--xc", "nan"], "xc"),
     (["sigma", "--v", "10"], "--xc"),
     (["sigma", "--v", "10", "--xc", "5", "--EI", "-1"], "EI"),

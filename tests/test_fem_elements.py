@@ -22,6 +22,7 @@ def _sympy_shapes():
     return x, L, N
 
 
+@pytest.mark.slow                        # sympy integration, ~2.5 s
 def test_matrices_match_sympy_integration():
     track = tv.preset("verification")
     x, L, N = _sympy_shapes()
@@ -74,6 +75,7 @@ def test_rigid_body_and_patch():
     assert not np.allclose(C3, C3.T) and not np.allclose(K3, K3.T)
 
 
+@pytest.mark.slow                        # sympy integration, ~3 s
 def test_exponential_gram_closed_form():
     x, L, N = _sympy_shapes()
     kap = s.Rational(37, 10)

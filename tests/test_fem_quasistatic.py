@@ -47,14 +47,23 @@ def test_static_winkler_closed_form():
     assert a[mesh.iu0] == pytest.approx(float(tv.winkler_static(track, 0.0)), rel=1e-6)
 
 
-def test_mesh_convergence_order():
+@pytest.mark.parametrize("form,order", [("paper", 2.0), ("consistent", 4.0)])
+def test_mesh_convergence_order(form, order):
+    """Quasi-static deflection under the load at 100 m/s against the closed form, halving
+    Le.  The cubic elements would allow Le^4; the convective term v D u_xxx in the paper's
+    weak form (Eq. 41 as printed) limits it to Le^2, the consistent form keeps Le^4 (the
+    orders the FE chapter derives).  Measured (Le = 0.5, 0.25, 0.125 m): 1.988, 1.997 and
+    4.039, 4.011 -- asserted to 0.05."""
     track, v = tv.preset("verification"), 100.0
     ub = tv.u_bar(track, v, 0.0)
+    Ls = np.array([0.5, 0.25, 0.125])
     errs = []
-    for Le in (1.0, 0.5, 0.25):
+    for Le in Ls:
         mesh = make_mesh(Le, 20.0, 20.0)
-        errs.append(abs(quasi_static(assemble(track, v, mesh))[mesh.iu0] / ub - 1))
-    assert errs[1] < errs[0] / 3.5 and errs[2] < errs[1] / 3.5     # at least second order
+        errs.append(abs(quasi_static(assemble(track, v, mesh, form))[mesh.iu0] / ub - 1))
+    errs = np.array(errs)
+    measured = np.log(errs[:-1] / errs[1:]) / np.log(Ls[:-1] / Ls[1:])
+    assert np.all(np.abs(measured - order) < 0.05), measured
 
 
 def test_domain_and_mesh_validation():

@@ -3,6 +3,7 @@ import math
 
 import pytest
 from hypothesis import given, strategies as st
+import numpy as np
 from numpy.testing import assert_allclose
 
 from trackvib import Beam, Field, Foundation, ParameterError, Track, Vehicle, preset
@@ -13,13 +14,27 @@ POSITIVE = {"EI": Beam, "m": Beam, "kbar": Foundation, "m0": Vehicle, "omega0": 
 NONNEGATIVE = {"G": Foundation, "zeta": Foundation, "beta": Foundation, "zeta0": Vehicle}
 
 
-def test_eq45_inverts():
-    """Eq. (45) read backwards recovers the damping ratios and eigenfrequency."""
+@pytest.mark.parametrize("ratio", [0.05, 0.3, 0.8])
+def test_eq45_constants_are_fractions_of_critical_damping(ratio):
+    """Independent route to Eq. (45): a damping ratio is what the free vibration shows.  The
+    roots s of the characteristic polynomial mass s^2 + damping s + stiffness (numpy.roots)
+    have |s| = undamped frequency and -Re s / |s| = damping ratio, for the vehicle
+    (m0, c0, k0), the foundation's vertical part under a rigid beam (m, gamma, kbar) and its
+    shear part at K = 1 rad/m (m, D K^2, G K^2)."""
+    t = preset("verification").replace(zeta0=ratio, zeta=ratio, beta=ratio)
+    for mass, damping, stiffness in ((t.m0, t.c0, t.k0), (t.m, t.gamma, t.kbar), (t.m, t.D, t.G)):
+        s = np.roots([mass, damping, stiffness])
+        assert_allclose(np.abs(s), math.sqrt(stiffness / mass), rtol=1e-12)
+        assert_allclose(-s.real / np.abs(s), ratio, rtol=1e-12)
+    assert_allclose(np.abs(np.roots([t.m0, t.c0, t.k0])), t.vehicle.omega0, rtol=1e-12)
+
+
+def test_eq46_vehicle_is_critically_damped():
+    """zeta0 = 1 (Eq. 46): the vehicle's characteristic polynomial has a double root at
+    -omega0 (discriminant c0^2 - 4 m0 k0 = 0 to round-off)."""
     t = preset("verification")
-    assert_allclose(math.sqrt(t.k0 / t.m0), t.vehicle.omega0, rtol=1e-15)
-    assert_allclose(t.c0 / (2 * math.sqrt(t.m0 * t.k0)), t.vehicle.zeta0, rtol=1e-15)
-    assert_allclose(t.gamma / (2 * math.sqrt(t.m * t.kbar)), t.foundation.zeta, rtol=1e-15)
-    assert_allclose(t.D / (2 * math.sqrt(t.m * t.G)), t.foundation.beta, rtol=1e-15)
+    assert abs(t.c0 ** 2 - 4 * t.m0 * t.k0) <= 1e-12 * t.c0 ** 2
+    assert_allclose(np.roots([t.m0, t.c0, t.k0]), [-t.vehicle.omega0] * 2, rtol=1e-6)
 
 
 def test_paper_vehicle_numbers():
@@ -78,9 +93,16 @@ ratio = st.floats(0, 10, allow_nan=False)
 
 
 @given(EI=pos, m=pos, kbar=pos, G=nonneg, zeta=ratio, beta=ratio, m0=pos, omega0=pos, zeta0=ratio)
-def test_any_physical_track_has_finite_derived_quantities(EI, m, kbar, G, zeta, beta, m0, omega0, zeta0):
+def test_vcr_is_the_minimum_phase_speed(EI, m, kbar, G, zeta, beta, m0, omega0, zeta0):
+    """Eq. (15) by an independent route: v_cr is the minimum over K of the phase speed of free
+    undamped waves, c(K) = sqrt((EI K^2 + G + kbar / K^2) / m), found here by a grid search
+    (4000 points over two decades each side of the minimiser).  The grid misses the
+    minimiser by at most half a step (ln 10 * 1e-3 in ln K), which changes c by a relative
+    O(1e-6): the grid minimum lies in [v_cr, v_cr (1 + 1e-5)]."""
     t = Track().replace(EI=EI, m=m, kbar=kbar, G=G, zeta=zeta, beta=beta, m0=m0,
                         omega0=omega0, zeta0=zeta0)
-    for value in (t.k0, t.c0, t.gamma, t.D, t.vcr):
-        assert math.isfinite(value) and value >= 0
-    assert t.vcr > 0
+    for value in (t.k0, t.c0, t.gamma, t.D):
+        assert math.isfinite(value)
+    K = (kbar / EI) ** 0.25 * 10.0 ** np.linspace(-2.0, 2.0, 4000)
+    c = np.sqrt((EI * K ** 2 + G + kbar / K ** 2) / m)
+    assert t.vcr * (1 - 1e-12) <= c.min() <= t.vcr * (1 + 1e-5)

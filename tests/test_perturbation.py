@@ -193,12 +193,10 @@ def test_fast_roots_undamped_supercritical_raises():
        zeta=st.floats(1e-3, 2.0), beta=st.floats(0, 2.0), v=st.floats(0.01, 2000.0),
        w=st.floats(-1e4, 1e4), x=st.floats(-50, 50))
 def test_frf_finite_over_wide_ranges(EI, kbar, G, zeta, beta, v, w, x):
-    """Finite results (never NaN) or a clean ParameterError over wide parameter ranges."""
+    """Finite results (never NaN) over wide parameter ranges.  Every drawn input is valid
+    (zeta > 0: damped at any speed), so any exception fails the test."""
     t = preset("verification").replace(EI=EI, kbar=kbar, G=G, zeta=zeta, beta=beta)
-    try:
-        hz, hu = frf(t, v, np.array([w]), x)
-    except ParameterError:
-        return
+    hz, hu = frf(t, v, np.array([w]), x)
     assert np.all(np.isfinite(hz)) and np.all(np.isfinite(hu))
 
 

@@ -21,9 +21,15 @@ def test_both_verification_candidates_give_stated_vcr_and_printed_does_not():
 
 
 def test_fig_captions_disagree_with_text():
-    """Open question 5: with the captions' G the stated v_cr of Figs. 9-10 are not obtained."""
-    assert round(critical_velocity(preset("fig9-caption")), 2) != 144.91
-    assert round(critical_velocity(preset("fig10-caption")), 2) != 80.15
+    """Open question 5: with the captions' G the stated v_cr of Figs. 9-10 (144.91, 80.15
+    m/s) are not obtained.  What they give instead, by hand from Eq. (15) with m = 1000 kg/m:
+    Fig. 9 caption (EI = kbar = 1e7, G = 5e7): sqrt(sqrt(4e14)/1e3 + 5e4) = sqrt(7e4) =
+    264.575 m/s; Fig. 10 caption (EI = 1e7, kbar = 1e6, G = 5e6): sqrt(sqrt(4e13)/1e3 + 5e3)
+    = sqrt(6324.555 + 5000) = 106.417 m/s (the verification example's v_cr)."""
+    assert critical_velocity(preset("fig9-caption")) == pytest.approx(264.5751, abs=1e-4)
+    assert critical_velocity(preset("fig10-caption")) == pytest.approx(106.4169, abs=1e-4)
+    assert abs(critical_velocity(preset("fig9-caption")) - 144.91) > 100
+    assert abs(critical_velocity(preset("fig10-caption")) - 80.15) > 25
 
 
 def test_preset_lookup_errors():

@@ -36,8 +36,10 @@ def test_small_amplitude_newmark(v, kappa):
     assert abs(r["rms_u"] / r["rms_u_first_order"] - 1) <= 2e-3
 
 
-@pytest.mark.parametrize("method", ["periodic", "newmark"])
-@pytest.mark.parametrize("v,kappa,A", [(50.0, 0.2, 0.4), (100.0, 0.5, 0.3), (25.0, 1.5, 0.5)])
+@pytest.mark.parametrize("method,v,kappa,A", [
+    pytest.param(m, v, kappa, A, marks=[pytest.mark.slow] if (m, v) == ("newmark", 100.0) else [])
+    for v, kappa, A in [(50.0, 0.2, 0.4), (100.0, 0.5, 0.3), (25.0, 1.5, 0.5)]
+    for m in ("periodic", "newmark")])      # newmark at 100 m/s: ~4 s (the fast tier skips it)
 def test_domain_doubling(method, v, kappa, A):
     """Doubling the FE domain changes the stationary rms by <= 0.1 % (issue 4)."""
     xb, xf = default_domain(TRACK, v, 1e-6 if method == "periodic" else 1e-7)
@@ -115,9 +117,12 @@ def test_cli_rms_json(capsys):
     out = json.loads(capsys.readouterr().out)
     assert set(out) == {"rms_z", "rms_u", "rms_z_first_order", "rms_u_first_order", "harmonics"}
     assert isinstance(out["harmonics"], int) and out["harmonics"] >= 2
-    hz, hu = frf(TRACK, 50.0, 10.0)
-    assert out["rms_z_first_order"] == pytest.approx(abs(hz) * TRACK.kbar * 0.01 / math.sqrt(2))
+    lib = single_harmonic(TRACK, 50.0, 0.2, 0.01)          # the CLI prints the library's values
+    for key in ("rms_z", "rms_u", "rms_z_first_order", "rms_u_first_order"):
+        assert out[key] == lib[key], key
+    # independent route to the first-order values: the FE solution at small A (0.2 %, issue 4)
     assert out["rms_z"] == pytest.approx(out["rms_z_first_order"], rel=2e-3)
+    assert out["rms_u"] == pytest.approx(out["rms_u_first_order"], rel=2e-3)
 
 
 @pytest.mark.parametrize("argv,msg", [

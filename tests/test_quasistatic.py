@@ -20,12 +20,16 @@ def test_static_winkler_limit():
         assert_allclose(ours[300], exact[300], rtol=1e-12)          # under the load
 
 
-def test_small_speed_tends_to_static():
+def test_small_speed_tends_to_static_quadratically():
+    """Undamped, G = 0: speed enters Eq. (10) only through m v^2 K^2, so u_bar(v) - u_static
+    is O(v^2).  The order measured between successive halvings of v must be 2 (to 1 %;
+    measured 2.0000 at these speeds, the errors ~1e-9 of u being far above round-off)."""
     t = preset("verification").replace(G=0.0, zeta=0.0, beta=0.0)
     x = np.linspace(-10, 10, 41)
-    err = [np.max(np.abs(u_bar(t, v, x) - winkler_static(t, x))) for v in (1.0, 0.1, 0.01)]
-    assert err[0] > err[1] > err[2]          # converges as v -> 0 (quadratically)
-    assert err[2] < 1e-4 * err[0] * 10
+    vs = np.array([0.2, 0.1, 0.05, 0.025])
+    err = np.array([np.max(np.abs(u_bar(t, v, x) - winkler_static(t, x))) for v in vs])
+    order = np.log(err[:-1] / err[1:]) / np.log(vs[:-1] / vs[1:])
+    assert np.all(np.abs(order - 2.0) < 0.02), order
 
 
 @pytest.mark.parametrize("name", ["verification", "verification-as-printed", "fig9", "fig10"])

@@ -4,6 +4,7 @@ import io
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, strategies as st
 
 from trackvib import DecayError, ParameterError, Track, critical_velocity, roots, u_bar
@@ -44,6 +45,7 @@ def test_roots_finite_or_clean_error(track, v, om):
     assert np.all(np.isfinite(K))
 
 
+@pytest.mark.slow                        # 60 command-line runs, ~3.5 s
 @given(value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=5)),
        name=st.sampled_from(["EI", "kbar", "G", "m", "zeta", "beta", "m0", "omega0", "zeta0", "g"]))
 def test_cli_never_tracebacks(value, name):

@@ -14,8 +14,10 @@ from trackvib.spectra import (frequency_range, frequency_rule, response_from_fie
                               supercritical)
 
 # (preset, EI, v, xc): sub-, near- and supercritical, both supports of Figs. 9-10
+# (the two long-correlation fig10 cases take ~2 s each: slow tier)
 REF_CASES = [("fig9", 1e5, 30.0, 0.5), ("fig9", 1e5, 150.0, 0.5), ("fig9", 1e7, 142.0, 5.0),
-             ("fig10", 1e5, 150.0, 50.0), ("fig10", 1e7, 150.0, 50.0),
+             pytest.param("fig10", 1e5, 150.0, 50.0, marks=pytest.mark.slow),
+             pytest.param("fig10", 1e7, 150.0, 50.0, marks=pytest.mark.slow),
              ("fig10", 1e9, 100.0, 0.5), ("verification", 1e7, 93.0, 5.0)]
 
 
@@ -149,12 +151,11 @@ def test_pointloads_sigma_close_to_exact():
 @given(EI=st.floats(1e4, 1e10), kbar=st.floats(1e5, 1e8), G=st.floats(0, 1e8),
        zeta=st.floats(0.01, 1.0), beta=st.floats(0, 1.0), v=st.floats(0.1, 500.0),
        xc=st.floats(0.01, 1000.0))
-def test_sigma_finite_or_clean_error(EI, kbar, G, zeta, beta, v, xc):
+def test_sigma_finite_and_positive_over_wide_ranges(EI, kbar, G, zeta, beta, v, xc):
+    """Every drawn input is valid (zeta > 0: damped at any speed), so sigma_bar must return
+    finite positive values: an exception (ParameterError or NumericalError) fails the test."""
     t = preset("verification").replace(EI=EI, kbar=kbar, G=G, zeta=zeta, beta=beta)
-    try:
-        sz, su = sigma_bar(t, v, xc)
-    except ParameterError:
-        return
+    sz, su = sigma_bar(t, v, xc)
     assert np.isfinite(sz) and np.isfinite(su) and sz > 0 and su > 0
 
 

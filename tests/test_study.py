@@ -36,4 +36,19 @@ def test_statement_measures_reading_independent_parts():
     for key in ("xc_z", "xc_u", "less"):
         assert c[key] == p[key]
     assert p["grow_z_median"] > 2 * c["grow_z_median"]
-    assert 0 <= c["dip_z"] <= 1 and c["n_dip_curves"] == 4
+    # all four Fig. 10 curves (EI 1e5, 1e7 x xc 0.5, 5 m) reach past v_cr and dip there
+    assert c["n_dip_curves"] == 4 and c["dip_z"] == 1.0 and c["dip_u"] == 1.0
+
+
+def test_statement_shares_count_the_curves_that_dip():
+    """Synthetic figure: of two curves past v_cr only one has a dip (a Gaussian notch at
+    v_cr), so the dip share must be exactly 1/2; the second support, below v_cr, adds none."""
+    v = np.linspace(1, 150, 600)
+    vcr = 60.0
+    dip = 1 + v / 100 - 0.5 * np.exp(-((v - vcr) / 3) ** 2)
+    smooth = 1 + v / 100
+    sz = np.stack([dip, smooth], axis=1)
+    slow = {1e7: (sz, sz)}
+    figures = {"a": ({1e5: (sz, 2 * sz)}, {1e5: vcr}), "b": (slow, {1e7: 1e3})}
+    c = statement_checks(v, figures)
+    assert c["n_dip_curves"] == 2 and c["dip_z"] == 0.5 and c["dip_u"] == 0.5

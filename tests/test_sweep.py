@@ -1,4 +1,6 @@
-"""Parallel, cached, resumable sweeps (trackvib.sweep)."""
+"""Parallel, cached, resumable sweeps (trackvib.sweep) and their cache keys (trackvib.cache)."""
+import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -8,7 +10,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 import sweep_funcs  # noqa: E402
 
-from trackvib import critical_velocity, preset  # noqa: E402
+from trackvib import ParameterError, cache, critical_velocity, preset  # noqa: E402
 from trackvib import sweep as sw  # noqa: E402
 
 
@@ -58,16 +60,72 @@ def test_key_depends_on_parameters_function_and_code_version():
     assert k != sw.task_key(sweep_funcs.vcr_of, dict(track=t.replace(EI=2e7)), "v1")
     assert k != sw.task_key(sweep_funcs.vcr_of, dict(track=t), "v2")
     assert k != sw.task_key(sweep_funcs.pid, dict(track=t), "v1")
-    assert sw.task_key(sweep_funcs.pid, dict(x=1.0), "v") != sw.task_key(sweep_funcs.pid, dict(x=1), "v")
     assert (sw.task_key(sweep_funcs.pid, dict(x=np.array([1.0, 2.0])), "v")
             == sw.task_key(sweep_funcs.pid, dict(x=np.array([1.0, 2.0])), "v"))
     with pytest.raises(TypeError, match="cannot be keyed"):
         sw.task_key(sweep_funcs.pid, dict(x=object()), "v")
 
 
-def test_code_version_tracks_sources():
-    v = sw.code_version()
-    assert len(v) == 16 and v == sw.code_version()
+@pytest.mark.parametrize("a,b", [
+    ("1.0", 1.0), (1.0, 1), (1, True), ("1", 1), (0.0, False), (None, "None"),
+    (0.1 + 0.2, 0.3),                                  # differ in the last bit only
+    (1.0, np.float32(1.0)), (np.float32(1.0), np.float64(1.0)), (1, np.int64(1)),
+    ([1.0, 2.0], (1.0, 2.0)), ({"a": 1}, {"a": 1.0}), ({1: 0}, {"1": 0}),
+    (np.array([1.0, 2.0]), np.array([1.0, 2.0], dtype=np.float32)),
+    (np.array([1.0, 2.0]), np.array([[1.0, 2.0]])), (np.array([1.0, 2.0]), [1.0, 2.0]),
+    (np.array([0.3]), np.array([0.1 + 0.2])),
+])
+def test_keys_distinguish_type_and_exact_value(a, b):
+    key = lambda x: cache.task_key(sweep_funcs.pid, dict(x=x), "0" * 16)
+    assert key(a) != key(b)
+    assert key(a) == key(a) and key(b) == key(b)
+
+
+def test_key_is_code_version_and_digest():
+    k = cache.task_key(sweep_funcs.pid, dict(x=1), "0123456789abcdef")
+    m = cache.ENTRY.match(k + ".pkl")
+    assert m and m["version"] == "0123456789abcdef"
+    assert cache.task_key(sweep_funcs.pid, dict(x=1)).startswith(cache.code_version() + "-")
+
+
+def _copy_package(tmp_path):
+    dst = tmp_path / "trackvib"
+    shutil.copytree(Path(cache.__file__).parent, dst, ignore=shutil.ignore_patterns("__pycache__"))
+    return dst
+
+
+@pytest.mark.parametrize("module", ["fem/newmark.py", "psam.py", "params.py"])
+def test_editing_a_module_changes_the_code_version(tmp_path, module):
+    """The cached P-SAM cells call psam -> fem.newmark/fem.periodic -> params: an edit of any
+    of them (a subpackage module included) must change every key; undoing it restores it."""
+    pkg = _copy_package(tmp_path)
+    before = cache.code_version(pkg)
+    assert before == cache.code_version()               # same sources, same version
+    src = pkg / module
+    text = src.read_text()
+    src.write_text(text.replace("1", "2", 1))           # a one-character edit
+    edited = cache.code_version(pkg)
+    assert edited != before
+    (pkg / "notes.txt").write_text("not code")          # non-source files do not count
+    assert cache.code_version(pkg) == edited
+    src.write_text(text)
+    assert cache.code_version(pkg) == before
+    key = lambda v: cache.task_key(sweep_funcs.vcr_of, dict(track=preset("verification")), v)
+    assert key(edited) != key(before)
+
+
+def test_new_module_changes_the_code_version(tmp_path):
+    pkg = _copy_package(tmp_path)
+    before = cache.code_version(pkg)
+    (pkg / "fem" / "extra.py").write_text("X = 1\n")
+    assert cache.code_version(pkg) != before
+
+
+@pytest.mark.parametrize("name", ["trackvib", "numpy", "scipy", "python", "platform"])
+def test_library_versions_and_platform_change_the_code_version(name):
+    env = cache.environment()
+    assert cache.code_version(env=env) == cache.code_version()
+    assert cache.code_version(env=dict(env, **{name: env[name] + "-other"})) != cache.code_version()
 
 
 def test_parallel_loky_equals_serial(tmp_path):
@@ -76,14 +134,47 @@ def test_parallel_loky_equals_serial(tmp_path):
     assert par == [critical_velocity(t["track"]) for t in tasks]
 
 
-def test_progress_bar_text(capsys):
-    bar = sw.Progress(4, "demo")
+def test_progress_bar_tqdm_forced(capsys):
+    bar = sw.Progress(4, "demo", enabled="force")
     for _ in range(4):
         bar.update()
     err = capsys.readouterr().err
-    assert "demo [" in err and "4/4" in err and err.endswith("\n")
+    assert "demo" in err and "4/4" in err and err.endswith("\n")
 
 
+def test_progress_bar_off_when_not_a_tty(capsys):
+    assert not sys.stderr.isatty()                     # pytest captures stderr
+    bar = sw.Progress(4, "demo", enabled=True)
+    bar.update(4)
+    assert capsys.readouterr().err == "" and not bar.enabled
+    sw.sweep(sweep_funcs.pid, [dict(x=1)], progress=True)
+    assert capsys.readouterr().err == ""
+
+
+def test_cache_hit_refreshes_use_time_and_prune_drops_other_versions(tmp_path):
+    log = _log(tmp_path)
+    c = tmp_path / "c"
+    sw.sweep(sweep_funcs.square_logged, [dict(x=2, log=log)], cache=c, progress=False)
+    (path,) = c.glob("*.pkl")
+    old = path.stat().st_mtime - 10 * 86400
+    os.utime(path, (old, old))
+    sw.sweep(sweep_funcs.square_logged, [dict(x=2, log=log)], cache=c, progress=False)
+    assert path.stat().st_mtime > old + 9 * 86400      # the hit counts as a use
+    assert cache.prune(c, days=1) == 0
+    stale = c / f"{'0' * 16}-{'f' * 32}.pkl"
+    stale.write_bytes(b"")
+    mc = c / "montecarlo" / f"{'0' * 16}-{'e' * 32}"   # a checkpoint directory of other code
+    mc.mkdir(parents=True)
+    (mc / "chunk-00000.pkl").write_bytes(b"")
+    assert len(cache.entries(c)) == 3
+    assert cache.prune(c) == 2 and not stale.exists() and not mc.exists() and path.exists()
+    os.utime(path, (old, old))
+    assert cache.prune(c, days=5) == 1 and not path.exists()
+    with pytest.raises(ParameterError, match="days"):
+        cache.prune(c, days=-1)
+
+
+@pytest.mark.slow                        # starts a two-worker cluster, ~2 s
 def test_dask_backend_on_local_cluster(tmp_path):
     distributed = pytest.importorskip("distributed", reason="optional extra 'dask' not installed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
@@ -93,4 +184,4 @@ def test_dask_backend_on_local_cluster(tmp_path):
         out = sw.sweep(sweep_funcs.vcr_of, tasks, backend="dask", n_jobs=-1, progress=False,
                        cache=tmp_path / "c")
     assert out == [critical_velocity(t["track"]) for t in tasks]
-    assert len(list((tmp_path / "c").glob("*.pkl"))) == 3
+    assert len(cache.entries(tmp_path / "c")) == 3

@@ -29,6 +29,7 @@ Modules (one concept each)
 ``fem``           moving-frame finite elements, boundaries, Newmark, periodic solver
 ``psam``          the pseudo-spectral analysis method (Tables 1-2, Figs. 3-8)
 ``montecarlo``    Monte Carlo simulation of the full parametric model
+``cache``         the on-disk result cache: keys (code version, exact arguments), info, prune
 ``sweep``         parallel, cached, resumable parameter sweeps
 ``results``       expensive results shared by several chapters, cached (P-SAM tables, Monte Carlo)
 ``report``        the rows of the reproduction report

@@ -2,8 +2,12 @@
 
 TRACK selects the model: ``--preset NAME`` (default ``verification``) and any of the
 overrides ``--EI --kbar --G --m --zeta --beta --m0 --omega0 --zeta0 --g`` (SI units).
-With ``--json`` a command prints exactly one JSON object on stdout.  Bad input exits
-with status 2 and one line on stderr naming the parameter; there is no traceback.
+With ``--json`` a command prints exactly one JSON object on stdout.  Bad input
+(:class:`~trackvib.params.ParameterError`, or a malformed command line) exits with status
+2, a numerical failure (:class:`~trackvib.params.NumericalError`: a computation on valid
+input that did not converge) with status 3; either way one line on stderr names the cause,
+with no traceback.  The values are checked once, by the validators of
+:mod:`trackvib.params` that the computations call, not again here.
 
 Each sub-command is one small function registered in :data:`COMMANDS`; add new ones
 the same way (a ``_add_<name>`` that declares its options and a ``_run_<name>``).
@@ -15,7 +19,7 @@ import json
 import math
 import sys
 
-from .params import ParameterError
+from .params import NumericalError, ParameterError
 from .presets import PRESETS, preset, preset_names
 
 __all__ = ["main", "build_parser", "track_from_args"]
@@ -33,6 +37,16 @@ TRACK_OPTIONS = {
     "zeta0": ("vehicle damping ratio, Eq. (45)", "-"),
     "g": ("gravitational acceleration", "m/s^2"),
 }
+
+
+#: exit status for bad input (ParameterError, malformed command line)
+EXIT_BAD_INPUT = 2
+#: exit status for a numerical failure on valid input (NumericalError)
+EXIT_NUMERICAL = 3
+
+
+def _one_line(exc: Exception) -> str:
+    return " ".join(str(exc).split())
 
 
 class CLIError(Exception):
@@ -113,8 +127,6 @@ def _add_quasistatic(sub):
 def _run_quasistatic(args):
     from .quasistatic import critical_velocity, u_bar
     track = track_from_args(args)
-    if args.v < 0:
-        raise ParameterError(f"--v must be >= 0 m/s, got {args.v!r}")
     u = u_bar(track, args.v, args.x)
     vcr = critical_velocity(track)
     lines = [f"v = {args.v:g} m/s (v_cr = {vcr:.6g} m/s)", "x [m]          u_bar [m]"]
@@ -136,7 +148,7 @@ def _add_rms(sub):
     p.add_argument("--kappa", type=_float, required=True, metavar="K",
                    help="wavenumber of the stiffness harmonic [rad/m], > 0")
     p.add_argument("--amplitude", type=_float, required=True, metavar="A",
-                   help="relative amplitude A of the harmonic, 0 < A < 1")
+                   help="relative amplitude A of the harmonic, 0 <= A < 1")
     p.add_argument("--method", choices=("periodic", "newmark"), default="periodic",
                    help="periodic: exact stationary state by harmonic balance (default); "
                         "newmark: time integration to stationarity")
@@ -196,11 +208,9 @@ def _run_table(args):
     from .results import table_grid
     track = track_from_args(args)
     field = preset_field(args.preset) if args.xc is None else Field(xc=args.xc)
-    if args.n < 2:
-        raise ParameterError(f"--n must be >= 2, got {args.n}")
     # on all cores, cached and resumable (trackvib.results); progress on a terminal only
     ez, eu, _ = table_grid(track, field, convention=args.convention, n=args.n, method=args.method,
-                           progress=sys.stderr.isatty(), form=args.form)
+                           progress=True, form=args.form)
     ours = (ez if args.number == 1 else eu).tolist()
     paper = TABLE1 if args.number == 1 else TABLE2
     obj = {"v": list(TABLE_V), "V": list(TABLE_VARIATION), "ours": ours, "paper": paper}
@@ -236,11 +246,6 @@ def _add_sigma(sub):
 def _run_sigma(args):
     from .spectra import sigma_bar
     track = track_from_args(args)
-    for v in args.v:
-        if not v > 0:
-            raise ParameterError(f"--v must be > 0 m/s, got {v!r}")
-    if not args.xc > 0:
-        raise ParameterError(f"--xc must be > 0 m, got {args.xc!r}")
     sz, su, info = sigma_bar(track, args.v, args.xc, method=args.method, return_info=True)
     sup = [bool(s) for s in info["supercritical"]]
     vcr = float(info["vcr"])
@@ -258,12 +263,52 @@ def _run_sigma(args):
     _emit(args, obj, lines)
 
 
+# --- cache (the on-disk result cache) ---------------------------------------------------------
+def _add_cache(sub):
+    p = sub.add_parser("cache", help="inspect or prune the result cache",
+                       description="The on-disk result cache (trackvib.cache): 'info' summarises it, "
+                                   "'clear' removes every entry, 'prune' removes the entries of "
+                                   "other code versions (and, with --days N, those not used for N "
+                                   "days).  The directory is $TRACKVIB_CACHE if set, else "
+                                   "_build/cache in a source checkout, else ~/.cache/trackvib.")
+    p.add_argument("action", choices=("info", "clear", "prune"), help="what to do")
+    p.add_argument("--days", type=_float, metavar="N",
+                   help="prune: also remove entries not used for more than N days")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    return p
+
+
+def _run_cache(args):
+    from . import cache
+    if args.days is not None and args.action != "prune":
+        raise ParameterError("--days applies to 'cache prune' only")
+    if args.action == "info":
+        obj = cache.info()
+        mb = 1e-6
+        lines = [f"cache directory: {obj['directory']}",
+                 f"code version:    {obj['code_version']}",
+                 f"entries:         {obj['entries']} ({obj['bytes'] * mb:.3g} MB), of this code "
+                 f"version {obj['current_entries']} ({obj['current_bytes'] * mb:.3g} MB)",
+                 f"other versions:  {len(obj['other_versions'])} (python -m trackvib cache prune "
+                 f"removes them)"]
+    elif args.action == "clear":
+        obj = {"removed": cache.clear()}
+        lines = [f"removed {obj['removed']} entries from {cache.cache_dir()}"]
+    else:
+        obj = {"removed": cache.prune(days=args.days)}
+        why = "of other code versions" + ("" if args.days is None else
+                                          f" or unused for more than {args.days:g} days")
+        lines = [f"removed {obj['removed']} entries {why} from {cache.cache_dir()}"]
+    _emit(args, obj, lines)
+
+
 COMMANDS = {
     "vcr": (_add_vcr, _run_vcr),
     "quasistatic": (_add_quasistatic, _run_quasistatic),
     "rms": (_add_rms, _run_rms),
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
+    "cache": (_add_cache, _run_cache),
 }
 
 
@@ -273,9 +318,16 @@ EXAMPLES = """examples:
   python -m trackvib sigma --v 25 50 75 --xc 5 --json
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
+  python -m trackvib cache info
 
-Each command takes the TRACK options (--preset NAME and overrides such as --EI, --kbar);
-COMMAND --help lists them."""
+Each computing command takes the TRACK options (--preset NAME and overrides such as --EI,
+--kbar); COMMAND --help lists them.
+
+exit status:
+  0  success
+  2  bad input: a malformed command line or a parameter outside its range (ParameterError)
+  3  numerical failure on valid input: a computation did not converge (NumericalError);
+     the message says what failed and which setting to change"""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -299,6 +351,9 @@ def main(argv=None) -> int:
             return 2
         COMMANDS[args.command][1](args)
     except (CLIError, ParameterError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        print(f"error: {_one_line(exc)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except NumericalError as exc:
+        print(f"numerical failure: {_one_line(exc)}", file=sys.stderr)
+        return EXIT_NUMERICAL
     return 0

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .params import ParameterError, Track
+from .params import ParameterError, Track, check_finite_array, check_speed
 
 __all__ = ["operator_coefficients", "symbol", "roots", "free_wave_frequencies", "DecayError", "DECAY_TOL"]
 
@@ -50,14 +50,8 @@ class DecayError(ParameterError):
 
 
 def _asarrays(v, omega):
-    v = np.asarray(v, dtype=float)
-    omega = np.asarray(omega, dtype=float)
-    if not np.all(np.isfinite(v)):
-        raise ParameterError("v must be finite")
-    if np.any(v < 0):
-        raise ParameterError(f"v must be >= 0 (the vehicle moves towards +x), got min {v.min()!r}")
-    if not np.all(np.isfinite(omega)):
-        raise ParameterError("omega must be finite")
+    v = check_speed(v, allow_zero=True)           # the vehicle moves towards +x
+    omega = check_finite_array("omega", omega, "rad/s")
     return np.broadcast_arrays(v, omega)
 
 

@@ -56,7 +56,7 @@ import numpy as np
 
 from .fastroots import roots_fast
 from .green import evaluate_waves, green_exponents, point_load_amplitudes
-from .params import ParameterError, Track, check_positive
+from .params import ParameterError, Track, check_finite_array, check_positive, check_speed
 from .quasistatic import quasistatic_amplitudes
 
 __all__ = ["frf", "H_ZK", "H_UK", "H_USK", "H_USK_exact", "H_USK_pointloads", "H_FjK",
@@ -66,34 +66,12 @@ METHODS = ("exact", "pointloads")
 
 
 # --- input checks -------------------------------------------------------------------
-def check_speed(v) -> np.ndarray:
-    """``v`` as a float array, or :class:`ParameterError` unless finite and > 0.
-
-    The first-order load needs the Doppler factor :math:`e^{-i(\\omega/v)\\tilde x}`
-    of Eq. (19), so v = 0 is excluded.
-    """
-    v = np.asarray(v, dtype=float)
-    if v.size == 0:
-        raise ParameterError("v: give at least one speed")
-    if not np.all(np.isfinite(v)):
-        raise ParameterError("v must be finite [m/s]")
-    if np.any(v <= 0):
-        raise ParameterError(f"v must be > 0 m/s (Eq. 19 divides by v), got min {float(v.min())!r}")
-    return v
-
-
 def _check_omega(omega) -> np.ndarray:
-    omega = np.asarray(omega, dtype=float)
-    if not np.all(np.isfinite(omega)):
-        raise ParameterError("omega must be finite [rad/s]")
-    return omega
+    return check_finite_array("omega", omega, "rad/s")
 
 
 def _check_x(x) -> np.ndarray:
-    x = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(x)):
-        raise ParameterError("x must be finite [m]")
-    return x
+    return check_finite_array("x", x, "m")
 
 
 # --- the exact convolution ----------------------------------------------------------

@@ -43,7 +43,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import Field, ParameterError, Track, check_positive
+from .params import (Field, ParameterError, Track, check_amplitude, check_integer, check_positive,
+                     check_wavenumber)
 from .fem.assembly import assemble, make_mesh, default_domain
 from .fem.periodic import harmonic_balance
 from .fem import newmark as _nm
@@ -116,13 +117,9 @@ def amplitude_for(V: float, convention: str = "variance") -> float:
 
 
 def _check(v, kappa, A):
-    if not (np.isfinite(v) and v > 0):
-        raise ParameterError(f"v must be > 0 [m/s], got {v!r}")
-    if not (np.isfinite(kappa) and kappa > 0):
-        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
-    if not (np.isfinite(A) and 0 < A < 1):
-        raise ParameterError(f"amplitude A must satisfy 0 < A < 1 (A >= 1 makes the "
-                             f"foundation stiffness kbar(1 + A cos) non-positive), got {A!r}")
+    check_positive("v", v, "m/s")
+    check_wavenumber(kappa)
+    check_amplitude(A)
 
 
 def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, tol=1e-6,
@@ -250,8 +247,7 @@ def sigma(track: Track, v: float, field: Field, V: float, convention: str = ADOP
     the perturbation method, and their relative difference [%] (also with n wavenumbers).
     With ``check=False`` only n wavenumbers are used (``err_*_half`` are then NaN)."""
     A = amplitude_for(V, convention)
-    if not (isinstance(n, int) and n >= 2):
-        raise ParameterError(f"n (number of wavenumbers) must be an integer >= 2, got {n!r}")
+    n = check_integer("n (number of wavenumbers)", n, 2)
     errs = []
     for nn in ((n, 2 * n) if check else (n,)):
         kn, wz, wu, sz, su, hzn, hun = _placement(track, v, field, nn)

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from .green import evaluate_waves, green_exponents, point_load_amplitudes
-from .params import ParameterError, Track
+from .params import Track, check_speed
 
 __all__ = ["critical_velocity", "quasistatic_exponents", "quasistatic_amplitudes",
            "u_bar", "winkler_static"]
@@ -36,10 +36,7 @@ def critical_velocity(track: Track) -> float:
 
 
 def _check_v(v):
-    v = np.asarray(v, dtype=float)
-    if not np.all(np.isfinite(v)) or np.any(v < 0):
-        raise ParameterError(f"v must be finite and >= 0 [m/s], got {v.tolist()!r}")
-    return v
+    return check_speed(v, allow_zero=True)
 
 
 def quasistatic_exponents(track: Track, v) -> np.ndarray:

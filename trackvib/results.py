@@ -6,32 +6,18 @@ computed through :func:`trackvib.sweep.sweep`: cell by cell on all cores, with p
 and cached under a key of the parameters and the code version, so the second chapter that
 asks finds them on disk and an interrupted computation resumes.
 
-The cache directory is ``$TRACKVIB_CACHE`` if set, else ``_build/cache`` beside the
-package in a source checkout (the build folder is not in git), else
-``~/.cache/trackvib``.  Deleting it only costs time.
+The cache directory is :func:`trackvib.cache.cache_dir` (``$TRACKVIB_CACHE`` if set);
+:mod:`trackvib.cache` says how entries are keyed and pruned.
 """
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 
-from .params import Field, Track
+from .cache import cache_dir
+from .params import Field, ParameterError, Track, check_choice, check_integer
 from .sweep import sweep
 
 __all__ = ["cache_dir", "table_cell", "table_grid", "montecarlo_verification", "MC_DURATION"]
-
-
-def cache_dir() -> Path:
-    """Where shared results are cached (see the module docstring)."""
-    env = os.environ.get("TRACKVIB_CACHE")
-    if env:
-        return Path(env)
-    root = Path(__file__).resolve().parents[1]
-    if (root / "pyproject.toml").is_file() and (root / "_toc.yml").is_file():
-        return root / "_build" / "cache"
-    return Path.home() / ".cache" / "trackvib"
 
 
 def table_cell(track: Track, field: Field, v: float, V: float, convention: str, n: int,
@@ -55,9 +41,12 @@ def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | N
     cells it computes in parallel and caches.
     """
     from .paper import TABLE_V, TABLE_VARIATION
-    from .psam import ADOPTED_CONVENTION, DEFAULT_FORM
-    convention = ADOPTED_CONVENTION if convention is None else convention
-    form = DEFAULT_FORM if form is None else form
+    from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM, FORMS, METHODS
+    convention = check_choice("convention", ADOPTED_CONVENTION if convention is None else convention,
+                              CONVENTIONS)
+    form = check_choice("form", DEFAULT_FORM if form is None else form, FORMS)
+    check_choice("method", method, METHODS)
+    n = check_integer("n (number of wavenumbers)", n, 2)      # before any worker starts
     vs = list(TABLE_V if vs is None else vs)
     Vs = list(TABLE_VARIATION if Vs is None else Vs)
     tasks = [dict(track=track, field=field, v=float(v), V=float(V), convention=convention,
@@ -83,7 +72,6 @@ def montecarlo_verification(V: float, progress: bool = True, cache=True):
     from . import montecarlo as mc
     from .presets import preset, preset_field
     if V not in MC_DURATION:
-        from .params import ParameterError
         raise ParameterError(f"V must be one of {sorted(MC_DURATION)} for the shared Monte Carlo run, got {V!r}")
     track, field = preset("verification"), preset_field("verification")
     v = 50.0

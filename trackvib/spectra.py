@@ -36,7 +36,7 @@ import numpy as np
 
 from .field import SPECTRUM_READINGS, S_KK_moving
 from .frf import METHODS, check_speed, frf
-from .params import ParameterError, Track, check_positive
+from .params import NumericalError, ParameterError, Track, check_positive, check_positive_array
 from .quasistatic import quasistatic_amplitudes
 
 __all__ = ["S_ZZ", "S_UU", "frequency_rule", "frequency_range", "sigma_bar", "sigma_bar_quad", "supercritical",
@@ -47,13 +47,7 @@ RULE_DEFAULT = dict(nodes=8, per_decade=1.0, below=1.0, above=1.5, tol=1e-9, max
 
 
 def _check_xc(xc) -> np.ndarray:
-    xc = np.asarray(xc, dtype=float)
-    if xc.size == 0:
-        raise ParameterError("xc: give at least one correlation length")
-    if not np.all(np.isfinite(xc)) or np.any(xc <= 0):
-        bad = xc[~(np.isfinite(xc) & (xc > 0))].reshape(-1)[0]
-        raise ParameterError(f"xc must be finite and > 0 m, got {float(bad)!r}")
-    return xc
+    return check_positive_array("xc", xc, "m")
 
 
 def supercritical(track: Track, v) -> np.ndarray:
@@ -296,8 +290,12 @@ def sigma_bar(track: Track, v, xc, method="exact", spectrum="consistent", x=0.0,
     sz = np.sqrt(2.0 * Ip[:, 0]).reshape(shape)
     su = np.sqrt(2.0 * Ip[:, 1]).reshape(shape)
     if not (np.all(np.isfinite(sz)) and np.all(np.isfinite(su))):
-        raise ParameterError("sigma_bar: non-finite result; the parameters are outside the "
-                             "range where the frequency responses can be evaluated")
+        bad = ~(np.isfinite(sz) & np.isfinite(su))
+        raise NumericalError(f"sigma_bar: the frequency integral is not finite at v = "
+                             f"{float(vb[bad].reshape(-1)[0]):g} m/s, xc = "
+                             f"{float(xb[bad].reshape(-1)[0]):g} m (the frequency responses "
+                             f"overflow); narrow the frequency range with rule={{'below': ..., "
+                             f"'above': ...}} or check the track's parameters")
     if unconverged:
         warnings.warn(f"sigma_bar: the frequency integral did not reach tol = {r['tol']:g} on "
                       f"{unconverged} panels after max_iter = {r['max_iter']} refinements; the "

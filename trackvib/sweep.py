@@ -2,10 +2,12 @@
 
 :func:`sweep` evaluates ``func(**task)`` for a list of task dictionaries and returns the
 results in task order.  With a cache directory, each finished task is written to its own
-file as soon as it is done, under a key made of the function's name, the task's
-parameters and the *code version* (a hash of every source file of ``trackvib``): an
-interrupted sweep, rerun, loads what was finished and computes only the rest, and any
-change to the package invalidates the cache by itself.
+file as soon as it is done, under a key (:func:`trackvib.cache.task_key`) made of the
+function's name, the task's parameters by type and exact value, and the *code version*
+(a hash of every source file of ``trackvib``, the numpy/scipy versions and the platform):
+an interrupted sweep, rerun, loads what was finished and computes only the rest, and any
+change to the package invalidates the cache by itself (``python -m trackvib cache prune``
+then removes the stale entries).  Progress is a tqdm bar (:class:`Progress`).
 
 Tasks run on all cores through joblib (``n_jobs=-1``).  A sweep that outgrows one machine
 runs unchanged on a Dask cluster through joblib's dask backend::
@@ -20,80 +22,73 @@ writes them.
 """
 from __future__ import annotations
 
-import dataclasses
-import hashlib
-import json
 import os
 import pickle
 import sys
 import tempfile
-import time
 from pathlib import Path
 
-import numpy as np
+from tqdm import tqdm as _tqdm_text
 
-__all__ = ["sweep", "code_version", "task_key", "Progress"]
+from .cache import code_version, task_key, touch
 
-_PACKAGE = Path(__file__).resolve().parent
-
-
-def code_version() -> str:
-    """Hash of every ``.py`` file of the installed ``trackvib`` (and its version)."""
-    from . import __version__
-    h = hashlib.sha256(__version__.encode())
-    for path in sorted(_PACKAGE.rglob("*.py")):
-        h.update(str(path.relative_to(_PACKAGE)).encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()[:16]
+__all__ = ["sweep", "code_version", "task_key", "Progress", "progress_enabled"]
 
 
-def _canonical(obj):
-    """A JSON-able, order-independent form of task parameters."""
-    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        return {"__class__": type(obj).__name__,
-                **{f.name: _canonical(getattr(obj, f.name)) for f in dataclasses.fields(obj)}}
-    if isinstance(obj, dict):
-        return {str(k): _canonical(v) for k, v in sorted(obj.items(), key=lambda kv: str(kv[0]))}
-    if isinstance(obj, (list, tuple)):
-        return [_canonical(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return {"__ndarray__": obj.tolist(), "dtype": str(obj.dtype)}
-    if isinstance(obj, (np.floating, np.integer, np.bool_)):
-        return obj.item()
-    if isinstance(obj, float):
-        return repr(obj)                     # exact, and distinguishes 1.0 from 1
-    if obj is None or isinstance(obj, (str, int, bool)):
-        return obj
-    raise TypeError(f"sweep task parameter of type {type(obj).__name__} cannot be keyed: {obj!r}")
+def _in_notebook() -> bool:
+    shell = sys.modules.get("IPython") and getattr(sys.modules["IPython"], "get_ipython", lambda: None)()
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
 
 
-def task_key(func, task: dict, version: str | None = None) -> str:
-    """Cache key of one task: function, parameters and code version."""
-    name = f"{func.__module__}.{getattr(func, '__qualname__', repr(func))}"
-    blob = json.dumps([name, _canonical(task), version or code_version()], sort_keys=True)
-    return hashlib.sha256(blob.encode()).hexdigest()[:32]
+def progress_enabled(progress) -> bool:
+    """Whether a bar is shown: ``progress=True`` shows it on a terminal (stderr a tty) or
+    in a Jupyter notebook, not when the output goes to a file or pipe; ``"force"`` always;
+    ``False`` never."""
+    if progress == "force":
+        return True
+    if not progress:
+        return False
+    return _in_notebook() or bool(getattr(sys.stderr, "isatty", lambda: False)())
 
 
 class Progress:
-    """A one-line text progress bar on stderr (marked NBVAL_IGNORE_OUTPUT in chapters)."""
+    """A tqdm progress bar on stderr (shown as :func:`progress_enabled` says; chapters tag
+    the cells that show one ``nbval-ignore-output``).  In a notebook the bar is tqdm's
+    widget when ``ipywidgets`` is installed, else tqdm's text bar."""
 
-    def __init__(self, total: int, desc: str = "", enabled: bool = True, stream=None):
-        self.total, self.desc, self.enabled = total, desc, enabled and total > 0
-        self.stream = stream or sys.stderr
+    def __init__(self, total: int, desc: str = "", enabled=True, stream=None):
+        self.total, self.desc = total, desc
+        self.enabled = progress_enabled(enabled) and total > 0
         self.done = 0
-        self.t0 = time.perf_counter()
+        self._bar = None
+        if self.enabled:
+            self._bar = _tqdm_class()(total=total, desc=desc, file=stream or sys.stderr,
+                                      leave=True, dynamic_ncols=True)
 
     def update(self, n: int = 1):
+        """Advance by ``n`` finished pieces (the bar closes when all are done)."""
         self.done += n
-        if not self.enabled:
-            return
-        frac = self.done / self.total
-        bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
-        elapsed = time.perf_counter() - self.t0
-        self.stream.write(f"\r{self.desc} [{bar}] {self.done}/{self.total} ({elapsed:.1f} s)")
-        if self.done >= self.total:
-            self.stream.write("\n")
-        self.stream.flush()
+        if self._bar is not None:
+            self._bar.update(n)
+            if self.done >= self.total:
+                self.close()
+
+    def close(self):
+        """Close the bar (also done when the last piece finishes)."""
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+
+
+def _tqdm_class():
+    if _in_notebook():
+        try:
+            import ipywidgets  # noqa: F401  (tqdm.notebook needs it)
+            from tqdm.notebook import tqdm
+            return tqdm
+        except ImportError:
+            pass
+    return _tqdm_text
 
 
 def _write_atomic(path: Path, obj) -> None:
@@ -124,8 +119,9 @@ def sweep(func, tasks, *, cache=None, n_jobs: int = 1, backend: str | None = Non
         joblib's ``n_jobs``; 1 runs in this process, -1 on all cores.
     backend : str, optional
         joblib backend (``"loky"`` default for n_jobs != 1, ``"dask"`` for a Dask cluster).
-    progress : bool
-        Show a progress bar on stderr.
+    progress : bool or "force"
+        Show a tqdm progress bar on stderr: ``True`` on a terminal or in a notebook,
+        ``"force"`` always, ``False`` never (:func:`progress_enabled`).
     """
     tasks = list(tasks)
     results = [None] * len(tasks)
@@ -141,6 +137,7 @@ def sweep(func, tasks, *, cache=None, n_jobs: int = 1, backend: str | None = Non
             try:
                 with open(path, "rb") as fh:
                     results[i] = pickle.load(fh)
+                touch(path)
             except (FileNotFoundError, EOFError, pickle.UnpicklingError):
                 todo.append(i)
     bar = Progress(len(tasks), desc, progress)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from ..params import ParameterError, Track, check_positive
+from ..params import ParameterError, Track, check_nonnegative, check_positive
 from ..quasistatic import quasistatic_exponents
 from .elements import element_matrices, exponential_gram, linear_gram
 
@@ -180,8 +180,7 @@ def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel
 
     ``form``: the weak form of the convective term (:func:`.elements.element_matrices`);
     the solvers apply the boundary terms that belong to it from ``model.form``."""
-    if not (np.isfinite(v) and v >= 0):
-        raise ParameterError(f"v must be >= 0 [m/s], got {v!r}")
+    check_nonnegative("v", v, "m/s")
     Me, Ce, Ke = element_matrices(track, v, mesh.Le, form)
     ne = mesh.n_elements
     model = FEModel(track, float(v), mesh, None, None, None, None, form)

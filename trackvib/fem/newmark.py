@@ -32,7 +32,7 @@ import scipy.sparse as sp
 from scipy.linalg import lapack
 
 from ..dispersion import roots
-from ..params import ParameterError, Track
+from ..params import NumericalError, ParameterError, Track, check_amplitude, check_positive
 from .assembly import BANDWIDTH, FEModel, assemble, make_mesh, default_domain
 from .boundary import localised_boundary
 from .periodic import quasi_static
@@ -47,8 +47,9 @@ ELEMENTS_PER_STIFFNESS_WAVELENGTH = 10
 STEPS_PER_VEHICLE_PERIOD = 100
 
 
-class StationarityError(ParameterError):
-    """The time integration did not reach a stationary state within ``max_periods``."""
+class StationarityError(NumericalError):
+    """The time integration did not reach a stationary state within ``max_periods`` (or
+    diverged); a :class:`~trackvib.params.NumericalError`."""
 
 
 @dataclass(frozen=True)
@@ -136,9 +137,7 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     against :func:`rules`; by default the largest allowed step.  ``keep_periods`` periods of
     history (None: all) are returned for plotting.
     """
-    if not (np.isfinite(A) and 0 <= A < 1):
-        raise ParameterError(f"amplitude A must satisfy 0 <= A < 1 (else the foundation "
-                             f"stiffness kbar(1 + A cos) becomes non-positive), got {A!r}")
+    check_amplitude(A)
     track, v, mesh = model.track, model.v, model.mesh
     r = rules(track, v, kappa, Le=mesh.Le)
     if mesh.Le > r.Le_max * (1 + 1e-9):
@@ -146,9 +145,7 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
                              f"(at most {r.Le_max:.4g} m)")
     if dt is None:
         dt = r.dt_max
-    elif not (np.isfinite(dt) and dt > 0):
-        raise ParameterError(f"dt must be > 0 [s], got {dt!r}")
-    elif dt > r.dt_max * (1 + 1e-9):
+    elif check_positive("dt", dt, "s") > r.dt_max * (1 + 1e-9):
         raise ParameterError(
             f"dt = {dt:g} s violates the discretisation rules: at most {r.dt_max:.4g} s "
             f"(Courant number {COURANT} for wave speed {r.wave_speed:.4g} m/s with Le = "
@@ -183,7 +180,8 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         ab = base + cosw[j] * gr + sinw[j] * gi
         lu, piv, info = lapack.dgbtrf(ab, kl, ku)
         if info != 0:
-            raise ParameterError(f"singular effective matrix at step {j} (info {info})")
+            raise NumericalError(f"Newmark: singular effective matrix at step {j} (LAPACK info "
+                                 f"{info}); reduce dt")
         if store:
             lu_cache[j] = (lu, piv)
         return lu, piv
@@ -216,7 +214,7 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         steps += N
         if not np.all(np.isfinite(x)):
             raise StationarityError(f"the time integration diverged in period {p} "
-                                    f"(dt = {dt:.4g} s, Le = {mesh.Le:.4g} m)")
+                                    f"(dt = {dt:.4g} s, Le = {mesh.Le:.4g} m); reduce dt")
         hist_z.append(zs)
         hist_u.append(us)
         if keep_periods is not None and len(hist_z) > keep_periods:

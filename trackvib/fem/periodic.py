@@ -28,7 +28,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.linalg import lapack
 
-from ..params import ParameterError
+from ..params import NumericalError, check_amplitude, check_choice, check_wavenumber
 from .assembly import FEModel
 from .boundary import dynamic_stiffness
 
@@ -64,8 +64,7 @@ def first_order(model: FEModel, kappa: float) -> np.ndarray:
     """Complex first-order nodal response per unit K for
     :math:`\\hat k = K e^{-i\\kappa\\tilde x} e^{-i\\kappa v t}` (so that ``out[mesh.iz]`` is
     the FE :math:`H_{ZK}(\\kappa v)` and ``out[mesh.iu0]`` the FE :math:`H_{UK}(0, \\kappa v)`)."""
-    if not (np.isfinite(kappa) and kappa > 0):
-        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
+    check_wavenumber(kappa)
     abar = quasi_static(model)
     G = model.gram_exponential(kappa)
     return spla.spsolve(system_matrix(model, kappa * model.v), -(G @ abar))
@@ -230,8 +229,10 @@ def _solve_banded(model: FEModel, kappa: float, A: float, H: int, S: np.ndarray,
         rhs[2::nb] = -np.bincount(r, Ki * ab_beam[c], minlength=nd)
     _, _, x, info = lapack.dgbsv(kl, ku, ab, rhs, overwrite_ab=True, overwrite_b=True)
     if info != 0:
-        raise ParameterError(f"the harmonic-balance system is singular (LAPACK info {info}; "
-                             f"kappa = {kappa:g}, A = {A:g})")
+        raise NumericalError(f"the harmonic-balance system is singular (LAPACK info {info}; "
+                             f"kappa = {kappa:g}, A = {A:g}): an undamped resonance of the discrete "
+                             f"model at this excitation; add damping (zeta > 0) or change kappa, v "
+                             f"or Le")
     x = x.reshape(nd, nb)
     beam = np.empty((H + 1, nd), complex)
     beam[0] = x[:, 0]
@@ -263,13 +264,9 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
     written, sparse LU; ``"real"`` -- the real form with the vehicle DOF kept, sparse LU.
     The three are algebraically equivalent; the tests check they agree.
     """
-    if solver not in SOLVERS:
-        raise ParameterError(f"solver must be one of {SOLVERS}, got {solver!r}")
-    if not (np.isfinite(A) and 0 <= A < 1):
-        raise ParameterError(f"amplitude A must satisfy 0 <= A < 1 (else the foundation "
-                             f"stiffness kbar(1 + A cos) becomes non-positive), got {A!r}")
-    if not (np.isfinite(kappa) and kappa > 0):
-        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
+    check_choice("solver", solver, SOLVERS)
+    check_amplitude(A)
+    check_wavenumber(kappa)
     abar = quasi_static(model)
     n = model.ndof
     w = kappa * model.v
@@ -370,7 +367,7 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
         if need == H or A == 0:
             return r
         if H >= Hmax:
-            raise ParameterError(f"harmonic balance did not converge with H = {Hmax} harmonics "
-                                 f"(A = {A:g}, kappa = {kappa:g}); the response is not periodic "
-                                 f"or A is too large")
+            raise NumericalError(f"harmonic balance did not converge with H = {Hmax} harmonics "
+                                 f"(A = {A:g}, kappa = {kappa:g}); raise Hmax, or the response "
+                                 f"is not periodic (A too large: lower it)")
         H = min(need, 2 * H, Hmax)          # at most doubling: a poor estimate costs little
