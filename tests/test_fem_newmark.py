@@ -1,5 +1,4 @@
 """Newmark integration: stationarity, rules, agreement with the exact periodic state."""
-import numpy as np
 import pytest
 
 import trackvib as tv

@@ -1,6 +1,5 @@
 """The reproduction report's row builders (trackvib.report)."""
 import numpy as np
-import pytest
 
 import trackvib as tv
 from trackvib import paper, report

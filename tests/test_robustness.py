@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from trackvib import DecayError, ParameterError, Track, critical_velocity, roots, u_bar
+from trackvib import DecayError, Track, critical_velocity, roots, u_bar
 from trackvib.cli import main
 
 logu = lambda lo, hi: st.floats(lo, hi).map(lambda e: 10.0 ** e)

@@ -1,6 +1,5 @@
 """The parameter-study helpers (Figs. 9-10): extrema detection and statement measures."""
 import numpy as np
-import pytest
 
 from trackvib.study import _curve_dip_peak, figure_data, local_maxima, local_minima, statement_checks
 
