@@ -60,7 +60,7 @@ def _entry_points():
 
 @pytest.mark.parametrize("A", [1.0, -0.1, 2.5])
 def test_every_solver_refuses_the_same_amplitudes(A):
-    for name, call in _entry_points().items():
+    for call in _entry_points().values():
         with pytest.raises(ParameterError, match=r"0 <= A < 1"):
             call(A)
 

@@ -91,7 +91,7 @@ def test_linear_gram():
     assert np.allclose(g[0] + g[1], mass_gram(L_E), rtol=1e-13)
     # a linear field k = x/L reproduced against high-order quadrature
     xq, wq = np.polynomial.legendre.leggauss(20)
-    xq = 0.5 * L_E * (xq + 1); wq = 0.5 * L_E * wq
+    xq, wq = 0.5 * L_E * (xq + 1), 0.5 * L_E * wq
     N = shape_functions(xq, L_E)
     ref = np.einsum("q,qi,qj->ij", wq * xq / L_E, N, N)
     assert np.allclose(g[1], ref, rtol=1e-12)

@@ -335,18 +335,21 @@ exit status:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``python -m trackvib`` with every command of :data:`COMMANDS`."""
     parser = _Parser(prog="python -m trackvib", formatter_class=argparse.RawDescriptionHelpFormatter,
                      epilog=EXAMPLES,
                      description="trackvib: Andersen & Nielsen (2003), vibrations of a track "
                                  "caused by variation of the foundation stiffness.  Conventions: "
                                  "SI units, displacements upward positive, time factor e^{-i omega t}.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for name, (add, _) in COMMANDS.items():
+    for add, _ in COMMANDS.values():
         add(sub)
     return parser
 
 
 def main(argv=None) -> int:
+    """Run the command line on ``argv`` (default ``sys.argv[1:]``); returns the exit status
+    (0, :data:`EXIT_BAD_INPUT` or :data:`EXIT_NUMERICAL`)."""
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

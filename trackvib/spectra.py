@@ -327,7 +327,7 @@ def sigma_bar_quad(track: Track, v: float, xc: float, spectrum="consistent", x=0
                                         (float(lo), float(hi), track.vehicle.omega0)})
     out = []
     for which in (0, 1):
-        def f(th):
+        def f(th, which=which):
             hz, hu = frf(track, v, np.array([ws * math.tan(th)]), x)
             return float(np.abs((hz, hu)[which][0]) ** 2)
         tot = 0.0

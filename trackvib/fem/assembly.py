@@ -47,14 +47,17 @@ class Mesh:
 
     @property
     def x(self) -> np.ndarray:
+        """Node positions x~ [m]."""
         return self.Le * np.arange(-self.n_behind, self.n_front + 1, dtype=float)
 
     @property
     def n_nodes(self) -> int:
+        """Number of nodes."""
         return self.n_behind + self.n_front + 1
 
     @property
     def n_elements(self) -> int:
+        """Number of elements."""
         return self.n_nodes - 1
 
     @property
@@ -64,6 +67,7 @@ class Mesh:
 
     @property
     def ndof(self) -> int:
+        """Number of DOFs: (u, theta) per node and the vehicle's z."""
         return 2 * self.n_nodes + 1
 
     @property
@@ -84,9 +88,11 @@ class Mesh:
 
     @property
     def length(self) -> float:
+        """Length of the domain [m]."""
         return self.Le * self.n_elements
 
     def boundary_dofs(self, side):
+        """The (u, theta) indices of the end node on ``side`` ("behind" or "front")."""
         return self.dofs(0 if side == "behind" else self.n_nodes - 1)
 
 
@@ -133,6 +139,7 @@ class FEModel:
 
     @property
     def ndof(self):
+        """Number of DOFs of the mesh."""
         return self.mesh.ndof
 
     def boundary_matrix(self, behind, front) -> sp.csr_matrix:
@@ -142,7 +149,9 @@ class FEModel:
         rows, cols, vals = [], [], []
         for side, blk in (("behind", behind), ("front", front)):
             d = self.mesh.boundary_dofs(side)
-            rows.append(np.repeat(d, 2)); cols.append(np.tile(d, 2)); vals.append(np.ravel(blk))
+            rows.append(np.repeat(d, 2))
+            cols.append(np.tile(d, 2))
+            vals.append(np.ravel(blk))
         vals = np.concatenate(vals)
         return sp.csr_matrix((vals, (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
 

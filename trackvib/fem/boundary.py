@@ -57,6 +57,7 @@ FORMS = ("paper", "consistent")
 
 
 def check_form(form):
+    """Return ``form``, or raise unless it is one of :data:`FORMS`."""
     if form not in FORMS:
         raise ParameterError(f"form must be one of {FORMS}, got {form!r}")
     return form

@@ -106,6 +106,8 @@ def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None,
 
 @dataclass
 class NewmarkResult:
+    """Result of :func:`integrate`: stationary rms values, run length and the histories."""
+
     rms_z: float
     rms_u: float
     stationary: bool
@@ -220,7 +222,8 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         hist_z.append(zs)
         hist_u.append(us)
         if keep_periods is not None and len(hist_z) > keep_periods:
-            hist_z.pop(0); hist_u.pop(0)
+            hist_z.pop(0)
+            hist_u.pop(0)
         rz, ru = math.sqrt(np.mean(zs ** 2)), math.sqrt(np.mean(us ** 2))
         rms_hist.append((rz, ru))
         if p >= 2:

@@ -115,10 +115,12 @@ class PeriodicResponse:
 
     @property
     def rms_z(self) -> float:
+        """rms of z - zbar over the period [m]."""
         return float(np.sqrt(self._ms(self.model.mesh.iz)))
 
     @property
     def rms_u(self) -> float:
+        """rms of u(0, t) - ubar(0) over the period [m]."""
         return float(np.sqrt(self._ms(self.model.mesh.iu0)))
 
     def series(self, t, i):
