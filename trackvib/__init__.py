@@ -32,6 +32,7 @@ Modules (one concept each)
 ``volterra``      Volterra kernels H1, H2, H3 of u(0, t) and z(t) (closed-form convolutions)
 ``second_order``  the variance to fourth order in V: c2, the P-SAM's coefficient, E[u2]
 ``validity``      the validity map of the first-order method (Figs. 9-10 tracks)
+``cache``         the on-disk result cache: keys (code version, exact arguments), info, prune
 ``sweep``         parallel, cached, resumable parameter sweeps
 ``results``       expensive results shared by several chapters, cached (P-SAM tables, Monte Carlo)
 ``report``        the rows of the reproduction report

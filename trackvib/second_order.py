@@ -84,18 +84,22 @@ class SecondOrder:
 
     @property
     def c2_z(self):
+        """c2 of the vehicle: (I2_z + 3 I3_z) / I1_z."""
         return (self.I2_z + 3 * self.I3_z) / self.I1_z
 
     @property
     def c2_u(self):
+        """c2 of the beam at x~ = 0: (I2_u + 3 I3_u) / I1_u."""
         return (self.I2_u + 3 * self.I3_u) / self.I1_u
 
     @property
     def c2_z_psam(self):
+        """The P-SAM's coefficient for the vehicle: P_z / (2 I1_z)."""
         return self.P_z / (2 * self.I1_z)
 
     @property
     def c2_u_psam(self):
+        """The P-SAM's coefficient for the beam: P_u / (2 I1_u)."""
         return self.P_u / (2 * self.I1_u)
 
     @property
@@ -104,6 +108,7 @@ class SecondOrder:
         return self.mean_u2 / self.ubar0
 
     def as_dict(self) -> dict:
+        """The dimensionless coefficients by name (what ``sigma --order 2 --json`` prints)."""
         return {"c2_z": self.c2_z, "c2_u": self.c2_u, "c2_z_psam": self.c2_z_psam,
                 "c2_u_psam": self.c2_u_psam, "mean_shift_u": self.mean_shift_u}
 
