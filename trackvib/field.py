@@ -154,10 +154,12 @@ class SeededInnovations:
         self.seed = int(seed)
 
     def block(self, r, direction, b):
+        """The :data:`FIELD_BLOCK` innovations of block ``b`` of stream ``direction``."""
         ss = np.random.SeedSequence([self.seed, int(r), int(direction), int(b)])
         return np.random.Generator(np.random.PCG64(ss)).standard_normal(FIELD_BLOCK)
 
     def __call__(self, r, direction, j0, j1):
+        """Innovations of grid indices j0..j1-1 (>= 0) of stream ``direction`` of realisation r."""
         out = np.empty(j1 - j0)
         b0, b1 = j0 // FIELD_BLOCK, (j1 - 1) // FIELD_BLOCK
         for b in range(b0, b1 + 1):
@@ -197,6 +199,7 @@ class OUStream:
 
     @property
     def last(self):
+        """Last grid index generated so far."""
         return self.start + self.buf.shape[1] - 1
 
     def window(self, lo, hi):

@@ -87,6 +87,7 @@ class MCResult:
 
     @property
     def samples_per_batch(self) -> int:
+        """Time steps per batch."""
         return int(round(self.batch_time / self.dt))
 
 

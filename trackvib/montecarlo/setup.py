@@ -82,6 +82,7 @@ class Setup:
         return self.h / v
 
     def mesh(self):
+        """The FE mesh (:func:`~trackvib.fem.assembly.make_mesh`)."""
         return make_mesh(self.Le, self.x_behind, self.x_front)
 
     def doubled(self) -> "Setup":

@@ -30,13 +30,16 @@ class CI:
 
     @property
     def half_width(self) -> float:
+        """Half the interval's width."""
         return 0.5 * (self.hi - self.lo)
 
     @property
     def rel_half_width(self) -> float:
+        """Half-width relative to the estimate."""
         return self.half_width / abs(self.value)
 
     def scaled(self, c) -> "CI":
+        """The estimate and its interval times ``c`` (> 0)."""
         return CI(self.value * c, self.lo * c, self.hi * c, self.level)
 
 
