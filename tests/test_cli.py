@@ -24,6 +24,7 @@ def test_vcr_json(capsys):
 
 def test_vcr_overrides(capsys):
     code, out, _ = run(capsys, "vcr", "--preset", "fig9", "--EI", "1e5", "--json")
+    # 54.77 m/s: the v_cr the paper states for Fig. 9 with EI = 1e5 N m^2 (trackvib.paper)
     assert code == 0 and round(json.loads(out)["vcr"], 2) == 54.77
 
 
@@ -113,6 +114,7 @@ def test_cache_info_clear_prune(capsys, monkeypatch, tmp_path):
 def test_module_entry_point():
     res = subprocess.run([sys.executable, "-m", "trackvib", "vcr", "--preset", "fig10", "--json"],
                          capture_output=True, text=True, timeout=60)
+    # 80.15 m/s: the v_cr the paper states for Fig. 10 (trackvib.paper)
     assert res.returncode == 0 and round(json.loads(res.stdout)["vcr"], 2) == 80.15
     res = subprocess.run([sys.executable, "-m", "trackvib", "vcr", "--EI", "0"],
                          capture_output=True, text=True, timeout=60)

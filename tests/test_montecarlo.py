@@ -142,6 +142,7 @@ def test_burn_in_decay(track, setup):
     assert 0.1 < tau < 1.0          # 4 s of burn-in = 15 decay times
 
 
+@pytest.mark.slow                        # ~3.5 s
 def test_small_V_matches_perturbation(track, setup, first_order):
     from trackvib.spectra import sigma_bar
     ref = [float(a) for a in sigma_bar(track, V50, XC)]
@@ -256,6 +257,7 @@ def test_bad_setup_and_too_large_dt(track):
                     burn_in=0.0, progress=False, first_order=(1.0, 1.0))
 
 
+@pytest.mark.slow                        # ~3 s, starts worker processes
 def test_groups_and_jobs_do_not_change_the_result(track, setup, first_order, tmp_path):
     kw = dict(n_real=4, duration=1.0, burn_in=0.5, batch_time=0.5, seed=4, progress=False,
               first_order=first_order, n_groups=2)

@@ -98,7 +98,7 @@ def test_sigma_small_V_and_convergence():
 def test_amplitude_conventions():
     assert amplitude_for(0.3, "variance") == pytest.approx(0.3 * math.sqrt(2))
     assert amplitude_for(0.3, "amplitude") == 0.3
-    with pytest.raises(tv.ParameterError, match="A = 1.13"):
+    with pytest.raises(tv.ParameterError, match="A = 1.13"):        # sqrt(2) * 0.8 = 1.131
         amplitude_for(0.8, "variance")
     with pytest.raises(tv.ParameterError, match="convention"):
         amplitude_for(0.1, "rms")
