@@ -157,3 +157,15 @@ def test_spectra_nan_is_numerical_not_parameter_error(monkeypatch):
     with pytest.raises(NumericalError, match=r"v = 30 m/s, xc = 5 m.*rule=") as e:
         spectra.sigma_bar(TRACK, 30.0, 5.0)
     assert not isinstance(e.value, ParameterError)
+
+
+def test_singular_fe_system_is_numerical_not_a_silent_nan():
+    """scipy's spsolve only warns on a singular matrix and returns NaN; the FE solvers go
+    through sparse_solve, which raises a NumericalError naming the system instead."""
+    import scipy.sparse as sp
+    from trackvib.fem.periodic import sparse_solve
+    singular = sp.csc_matrix(np.array([[1.0, 2.0], [2.0, 4.0]]))
+    with pytest.raises(NumericalError, match="the quasi-static FE system is singular.*add damping"):
+        sparse_solve(singular, np.array([1.0, 0.0]), "quasi-static FE system")
+    regular = sp.csc_matrix(np.array([[2.0, 0.0], [0.0, 4.0]]))
+    np.testing.assert_array_equal(sparse_solve(regular, np.array([2.0, 4.0]), "x"), [1.0, 1.0])

@@ -23,6 +23,8 @@ nodes, the truncation of the beam is exact at every frequency, so:
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -32,7 +34,7 @@ from ..params import NumericalError, check_amplitude, check_choice, check_wavenu
 from .assembly import FEModel, vehicle_row
 from .boundary import dynamic_stiffness
 
-__all__ = ["system_matrix", "quasi_static", "first_order", "harmonic_balance",
+__all__ = ["system_matrix", "sparse_solve", "quasi_static", "first_order", "harmonic_balance",
            "PeriodicResponse", "SOLVERS"]
 
 
@@ -40,6 +42,23 @@ def _boundary(model: FEModel, omega):
     tr, v = model.track, model.v
     return model.boundary_matrix(dynamic_stiffness(tr, v, omega, "behind", model.form),
                                  dynamic_stiffness(tr, v, omega, "front", model.form))
+
+
+def sparse_solve(A, b, what: str) -> np.ndarray:
+    """``A^{-1} b`` by sparse LU, or :class:`~trackvib.params.NumericalError` naming ``what``
+    when ``A`` is singular or the solution is not finite (scipy would only warn and return
+    NaN)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", spla.MatrixRankWarning)
+        try:
+            x = spla.spsolve(A, b)
+        except (spla.MatrixRankWarning, RuntimeError) as exc:
+            raise NumericalError(f"the {what} is singular ({exc}): an undamped resonance of the "
+                                 f"discrete model; add damping (zeta > 0) or change v, kappa or Le") from None
+    if not np.all(np.isfinite(x)):
+        raise NumericalError(f"the {what} gave a non-finite solution; add damping (zeta > 0) or "
+                             f"change v, kappa or Le")
+    return x
 
 
 def system_matrix(model: FEModel, omega: float) -> sp.csc_matrix:
@@ -56,7 +75,7 @@ def quasi_static(model: FEModel) -> np.ndarray:
     """Nodal quasi-static solution :math:`\\bar a` (real), exact transparent boundaries."""
     key = "abar"
     if key not in model._ref:
-        model._ref[key] = spla.spsolve(system_matrix(model, 0.0), model.F)
+        model._ref[key] = sparse_solve(system_matrix(model, 0.0), model.F, "quasi-static FE system")
     return model._ref[key]
 
 
@@ -67,7 +86,7 @@ def first_order(model: FEModel, kappa: float) -> np.ndarray:
     check_wavenumber(kappa)
     abar = quasi_static(model)
     G = model.gram_exponential(kappa)
-    return spla.spsolve(system_matrix(model, kappa * model.v), -(G @ abar))
+    return sparse_solve(system_matrix(model, kappa * model.v), -(G @ abar), "first-order FE system")
 
 
 def beam_point_load_response(model: FEModel, omega: float) -> np.ndarray:
@@ -83,7 +102,7 @@ def beam_point_load_response(model: FEModel, omega: float) -> np.ndarray:
     A[iu, iu] -= row.k_contact - 1j * omega * row.c_contact
     f = np.zeros(model.ndof, complex)
     f[iu] = 1.0
-    return spla.spsolve(A.tocsc(), f)
+    return sparse_solve(A.tocsc(), f, "beam point-load FE system")
 
 
 class PeriodicResponse:
@@ -295,7 +314,7 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
         S = sp.bmat(blocks, format="csc")
         rhs = np.zeros(nh * n, complex)
         rhs[H * n:(H + 1) * n] = model.F
-        return spla.spsolve(S, rhs).reshape(nh, n)
+        return sparse_solve(S, rhs, "harmonic-balance system").reshape(nh, n)
 
     def solve_real(H):
         # unknown blocks: x0, p1, q1, p2, q2, ... (a_h = p_h + i q_h)
@@ -325,7 +344,7 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
         S = sp.bmat(B, format="csc")
         rhs = np.zeros(nb * n)
         rhs[:n] = model.F
-        x = spla.spsolve(S, rhs).reshape(nb, n)
+        x = sparse_solve(S, rhs, "harmonic-balance system").reshape(nb, n)
         a = np.empty((2 * H + 1, n), complex)
         a[H] = x[0]
         for h in range(1, H + 1):
