@@ -20,6 +20,7 @@ parts:
   - caption: Beyond the paper
     chapters:
       - file: book/periodic
+      - file: book/fixed_frame
       - file: book/montecarlo
   - caption: The reproduction report
     chapters:

@@ -265,12 +265,35 @@ def _run_sigma(args):
     _emit(args, obj, lines)
 
 
+# --- store (long computations whose results the book reads) ---------------------------
+def _add_store(sub):
+    p = sub.add_parser("store", help="run a long study once and store its results for the book",
+                       description="opensees: the fixed-frame OpenSees cross-check of the moving "
+                                   "force (convergence study and every case, with the book's "
+                                   "periodic and Newmark values and wall times), written to "
+                                   "book/data/opensees_cases.json (tens of minutes; needs "
+                                   "openseespy and the system BLAS/LAPACK).")
+    p.add_argument("what", choices=("opensees",), help="which study")
+    p.add_argument("--out", metavar="PATH", help="output file (default: the book's data file)")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    return p
+
+
+def _run_store(args):
+    from . import crosscheck
+    path = crosscheck.DATA_FILE if args.out is None else args.out
+    data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
+    _emit(args, {"path": str(path), "cases": len(data["cases"]), "wall": data["total_wall"]},
+          [f"wrote {path}: {len(data['cases'])} cases in {data['total_wall']:.0f} s"])
+
+
 COMMANDS = {
     "vcr": (_add_vcr, _run_vcr),
     "quasistatic": (_add_quasistatic, _run_quasistatic),
     "rms": (_add_rms, _run_rms),
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
+    "store": (_add_store, _run_store),
 }
 
 
@@ -281,7 +304,7 @@ EXAMPLES = """examples:
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
 
-Each command takes the TRACK options (--preset NAME and overrides such as --EI, --kbar);
+Each command but store takes the TRACK options (--preset NAME and overrides such as --EI, --kbar);
 COMMAND --help lists them."""
 
 

@@ -1,0 +1,101 @@
+"""The fixed-frame cross-check: the extrapolation formula, the stored OpenSees results
+(book/data/opensees_cases.json) against a fresh run, and the book's side against them."""
+import math
+
+import numpy as np
+import pytest
+
+from trackvib import crosscheck as cc
+from trackvib import opensees
+from trackvib.params import ParameterError
+
+DATA = cc.load() if cc.DATA_FILE.is_file() else None
+needs_data = pytest.mark.skipif(DATA is None, reason="no stored results: run "
+                                "'python -m trackvib store opensees'")
+needs_opensees = pytest.mark.skipif(not opensees.available(),
+                                    reason=f"openseespy does not import: {opensees.IMPORT_ERROR}")
+
+
+def test_extrapolate_recovers_the_limit_of_a_power_law():
+    # E = U + a dx^p + b dt^q exactly: the three-run formula returns U (independent of a, b)
+    U, a, b, dx, dt = -2.1e-3, 3.0e-2, -7.0e1, 0.5, 4e-3
+    for p, q in ((2, 2), (3, 2), (4, 1)):
+        E = lambda h, k: dict((key, U + a * h ** p + b * k ** q) for key in cc.QUANTITIES)
+        out = cc.extrapolate(E(dx, dt), E(dx, dt / 2), E(dx / 2, dt / 2),
+                             {k: (p, q) for k in cc.QUANTITIES})
+        for key in cc.QUANTITIES:
+            assert out[key] == pytest.approx(U, rel=1e-12, abs=1e-15)
+            assert out[key + "_dx_correction"] == pytest.approx(-a * (dx / 2) ** p, rel=1e-9)
+
+
+def test_setup_is_validated():
+    with pytest.raises(ParameterError, match="elements_per_wavelength"):
+        opensees.FixedFrameSetup(elements_per_wavelength=2)
+    with pytest.raises(ParameterError, match="periods"):
+        opensees.FixedFrameSetup(periods=1)
+
+
+@needs_opensees
+def test_shear_damping_is_refused():
+    with pytest.raises(ParameterError, match="beta"):
+        opensees.run(cc.case_track(cc.SHEAR_G).replace(beta=0.1), 25.0, 0.6, 0.3)
+
+
+@needs_data
+def test_stored_file_says_how_it_was_made():
+    assert DATA["command"] == "python -m trackvib store opensees"
+    for key in ("openseespy", "numpy", "scipy", "trackvib_code_version"):
+        assert DATA["versions"][key]
+    assert len(DATA["cases"]) >= 10
+
+
+@needs_data
+def test_measured_orders_are_the_ones_used():
+    # the extrapolation uses the orders measured by the convergence study, not assumed ones
+    conv = DATA["convergence"]
+    assert {k: tuple(v) for k, v in DATA["orders"]["no_shear"].items()} == cc.measured_orders(conv)
+    assert ({k: tuple(v) for k, v in DATA["orders"]["shear"].items()}
+            == cc.measured_orders(conv, shear=True))
+    for row in DATA["cases"]:
+        used = DATA["orders"]["shear" if row["case"]["G"] > 0 else "no_shear"]
+        assert row["orders"] == used
+    for k, (p, q) in DATA["orders"]["no_shear"].items():
+        assert q == 2, "Newmark's average acceleration is second order in dt"
+
+
+@needs_data
+@pytest.mark.parametrize("i", [0, 9])
+def test_book_side_recomputed_matches_the_stored(i):
+    # the periodic solver is deterministic: the stored book-side values are reproduced
+    row = DATA["cases"][i]
+    fresh = cc.book_side(row["case"])
+    for k in cc.QUANTITIES:
+        assert fresh["periodic"][k] == pytest.approx(row["book"]["periodic"][k], rel=1e-9)
+
+
+@needs_data
+def test_book_and_opensees_agree_within_the_opensees_uncertainty():
+    # the chapter's claim: for every case the periodic solver and the extrapolated OpenSees
+    # value differ by less than what OpenSees is known to -- its own last correction (the
+    # error of its finest run) plus the change of its finest run from one period to the next
+    for row in DATA["cases"]:
+        e, b = row["opensees"]["extrapolated"], row["book"]["periodic"]
+        fine = row["opensees"]["runs"][-1]
+        for k, change in (("mean", "mean_change"), ("rms_mean", "period_change")):
+            diff = abs(b[k] - e[k])
+            unc = abs(fine[k] - e[k]) + fine[change] * abs(fine[k])
+            assert diff <= unc, (row["case"], k, diff, unc)
+
+
+@needs_opensees
+@needs_data
+@pytest.mark.slow
+def test_opensees_rerun_matches_the_stored_file():
+    # the cheapest stored OpenSees run (convergence study, shortest beam), re-run now
+    stored = DATA["convergence"]["end"][0]
+    case = DATA["convergence"]["case"]
+    fresh = cc._run(case, stored["n"] // DATA["convergence"]["base_elements_per_wavelength"],
+                    stored["steps_per_element"], stored["end"], stored["travel"] / case["v"])
+    assert fresh["n"] == stored["n"] and fresh["steps"] == stored["steps"]
+    for k in cc.QUANTITIES:
+        assert fresh[k] == pytest.approx(stored[k], rel=1e-9), k

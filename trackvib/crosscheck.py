@@ -1,0 +1,249 @@
+r"""The book's moving-frame solvers against the fixed-frame OpenSees model (:mod:`.opensees`).
+
+The problem is the constant moving force (``Vehicle(kind="force")``) on the verification
+track with :math:`k(x) = \bar k(1 + A\cos\kappa x)`, for the cases of :data:`CASES`.  For
+each case three numbers describe u under the load in the stationary state:
+
+* ``mean`` -- its time mean (the quasi-static :math:`\bar u(0)` shifted by the
+  parametric excitation);
+* ``rms_mean`` -- rms about that time mean (the oscillation alone);
+* ``rms_ubar`` -- rms about :math:`\bar u(0)` of Eq. (9) (what the P-SAM chapters call
+  the rms of :math:`u - \bar u`; it contains the mean shift:
+  :math:`\mathrm{rms}_{\bar u}^2 = \mathrm{rms}_{mean}^2 + (\mathrm{mean} - \bar u)^2`).
+
+The book's side (:func:`book_side`) is computed by the periodic solver (harmonic balance)
+and by the moving-frame Newmark integration; the OpenSees side (:func:`opensees_side`) by
+three runs per case, extrapolated in the time step and the element length with the
+orders measured by :func:`convergence_study` (:func:`extrapolate`).  :func:`store` runs
+everything and writes the JSON file the chapter reads.
+"""
+from __future__ import annotations
+
+import json
+import math
+import platform
+import sys
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from . import opensees as _os
+from .fem.newmark import integrate, newmark_model
+from .fem.assembly import default_domain
+from .fem.periodic import harmonic_balance
+from .params import ParameterError, Track
+from .presets import preset
+from .psam import accurate_element_length, periodic_model
+from .quasistatic import u_bar
+
+__all__ = ["CASES", "case_track", "book_side", "opensees_side", "extrapolate",
+           "convergence_study", "store", "load", "DATA_FILE", "BASE_DX", "STEPS_PER_ELEMENT",
+           "SHEAR_G", "TRAVEL_TIME", "END_LENGTH", "CONVERGENCE_CASE"]
+
+#: shear stiffness [N] of the two cases with the shear layer (the verification value)
+SHEAR_G = 5e6
+#: the compared cases: v [m/s], kappa [rad/m], A [-], G [N]
+CASES = ([dict(v=v, kappa=k, A=A, G=0.0) for v in (25.0, 50.0) for k in (0.2, 0.6)
+          for A in (0.01, 0.3)]
+         + [dict(v=50.0, kappa=0.6, A=0.3, G=SHEAR_G), dict(v=25.0, kappa=0.2, A=0.3, G=SHEAR_G)])
+#: the case of the convergence study (the cheapest: slow, short wavelength)
+CONVERGENCE_CASE = dict(v=25.0, kappa=0.6, A=0.3, G=0.0)
+#: coarse element length [m] of the OpenSees runs (an integer fraction of 2 pi/kappa)
+BASE_DX = 2 * math.pi / 0.6 / 20
+#: time steps per element passage of the coarse runs (halved time step: twice that)
+STEPS_PER_ELEMENT = 2
+#: duration of the travel [s] (the start transient decays as exp(-zeta sqrt(kbar/m) t))
+TRAVEL_TIME = 4.0
+#: beam length [m] behind the load's start and ahead of its end
+END_LENGTH = 30.0
+DATA_FILE = Path(__file__).resolve().parents[1] / "book" / "data" / "opensees_cases.json"
+
+
+def case_track(G: float = 0.0) -> Track:
+    """The verification track with shear stiffness ``G``, no shear damping (the fixed-frame
+    model has none) and the constant moving force :math:`m_0 g`."""
+    return preset("verification").replace(G=G, beta=0.0).with_vehicle_kind("force")
+
+
+def _stats(u, ubar):
+    u = np.asarray(u)
+    mean = float(np.mean(u))
+    return dict(mean=mean, rms_mean=float(np.sqrt(np.mean((u - mean) ** 2))),
+                rms_ubar=float(np.sqrt(np.mean((u - ubar) ** 2))))
+
+
+def book_side(case: dict) -> dict:
+    """Periodic (harmonic balance, a quarter of the accurate P-SAM element) and Newmark
+    (moving frame, the accurate element, the paper's rules for the step) values of
+    ``mean``, ``rms_mean``, ``rms_ubar`` with their wall times [s]."""
+    tr = case_track(case["G"])
+    v, kap, A = case["v"], case["kappa"], case["A"]
+    ubar = float(u_bar(tr, v, 0.0))
+    t0 = time.perf_counter()
+    Le = accurate_element_length(tr, v, kap)
+    model = periodic_model(tr, v, kap, Le=Le / 4)
+    r = harmonic_balance(model, kap, A)
+    a = r.a[:, model.mesh.iu0]
+    mean = float(a[r.H].real)
+    rms_mean = float(np.sqrt(2.0 * np.sum(np.abs(a[r.H + 1:]) ** 2)))
+    per = dict(mean=mean, rms_mean=rms_mean, rms_ubar=math.hypot(rms_mean, mean - ubar),
+               wall=time.perf_counter() - t0, ndof=model.ndof, H=r.H)
+    t0 = time.perf_counter()
+    xb, xf = default_domain(tr, v)
+    nm = newmark_model(tr, v, kap, Le, (2 * xb, 2 * xf))
+    res = integrate(nm, kap, A, keep_periods=1)
+    new = _stats(res.u + res.ubar, ubar)
+    new.update(wall=time.perf_counter() - t0, ndof=nm.ndof, periods=res.periods,
+               steps_per_period=res.steps_per_period)
+    return dict(ubar=ubar, periodic=per, newmark=new)
+
+
+def _run(case, n_factor, steps_per_element, end=END_LENGTH, travel_time=TRAVEL_TIME):
+    kap = case["kappa"]
+    n = int(round(2 * math.pi / kap / BASE_DX)) * n_factor
+    setup = _os.FixedFrameSetup(elements_per_wavelength=n, steps_per_element=steps_per_element,
+                                behind=end, ahead=end, travel=travel_time * case["v"])
+    tr = case_track(case["G"])
+    r = _os.run(tr, case["v"], kap, case["A"], setup)
+    spp = r.steps_per_period
+    m = int(round(spp)) if abs(spp - round(spp)) < 1e-6 else int(spp)   # the last period
+    out = _stats(r.u[-m:], float(u_bar(tr, case["v"], 0.0)))
+    out.update(n=n, steps_per_element=steps_per_element, dx=r.dx, dt=r.dt, end=end,
+               travel=setup.travel, period_change=r.period_change, mean_change=r.mean_change,
+               wall=r.wall, ndof=r.ndof, steps=r.steps)
+    return out
+
+
+QUANTITIES = ("mean", "rms_mean", "rms_ubar")
+
+
+def extrapolate(coarse: dict, half_dt: dict, half_both: dict, orders: dict) -> dict:
+    r"""Richardson extrapolation in time step and element length from three runs,
+    :math:`E_{11} = E(\Delta x, \Delta t)`, :math:`E_{12} = E(\Delta x, \Delta t/2)` and
+    :math:`E_{22} = E(\Delta x/2, \Delta t/2)`, for errors :math:`E = U + a\,\Delta x^p +
+    b\,\Delta t^q` (``orders[quantity] = (p, q)``): :math:`b\Delta t^q = (E_{11} -
+    E_{12})/(1 - 2^{-q})`, :math:`a\Delta x^p = (E_{12} - E_{22})/(1 - 2^{-p})` and
+    :math:`U = E_{22} - a(\Delta x/2)^p - b(\Delta t/2)^q`.  Returns U and the two
+    corrections applied to the finest run (``*_dx_correction``, ``*_dt_correction``)."""
+    out = {}
+    for k in QUANTITIES:
+        p, q = orders[k]
+        bdt = (coarse[k] - half_dt[k]) / (1 - 2.0 ** -q)          # b dt^q
+        adx = (half_dt[k] - half_both[k]) / (1 - 2.0 ** -p)       # a dx^p
+        cdt, cdx = bdt * 2.0 ** -q, adx * 2.0 ** -p               # carried by the fine run
+        out[k] = half_both[k] - cdt - cdx
+        out[k + "_dt_correction"] = -cdt
+        out[k + "_dx_correction"] = -cdx
+    return out
+
+
+def opensees_side(case: dict, orders: dict) -> dict:
+    """Three OpenSees runs (coarse; half the step; half the element and the step) and
+    their extrapolation (:func:`extrapolate`)."""
+    runs = [_run(case, 1, STEPS_PER_ELEMENT), _run(case, 1, 2 * STEPS_PER_ELEMENT),
+            _run(case, 2, STEPS_PER_ELEMENT)]
+    ext = extrapolate(*runs, orders)
+    # rms about u_bar from the extrapolated mean and oscillation (its own extrapolation is
+    # kept as rms_ubar_direct): rms_ubar^2 = rms_mean^2 + (mean - u_bar)^2
+    ubar = float(u_bar(case_track(case["G"]), case["v"], 0.0))
+    ext["rms_ubar_direct"] = ext["rms_ubar"]
+    ext["rms_ubar"] = math.hypot(ext["rms_mean"], ext["mean"] - ubar)
+    return dict(runs=runs, extrapolated=ext,
+                wall=sum(r["wall"] for r in runs), wall_finest=runs[-1]["wall"])
+
+
+def _order(e):
+    """Observed orders from successive differences of a sequence halving the parameter."""
+    e = np.asarray(e, float)
+    d = np.abs(np.diff(e))
+    return [float(np.log2(d[i] / d[i + 1])) if d[i + 1] > 0 else math.nan for i in range(d.size - 1)]
+
+
+def convergence_study(case: dict = CONVERGENCE_CASE, progress=print) -> dict:
+    """Runs of the OpenSees model of ``case`` varying one setting at a time: the time step
+    (1, 2, 4, 8 steps per element passage with elements of :data:`BASE_DX`), the element
+    length at a fixed step (1, 1/2, 1/4 of it; also with the shear layer, ``dx_shear``), the
+    beam length beyond the load, and steps that are not a whole fraction of the element
+    passage (aliasing)."""
+    out = {"case": case}
+    series = {
+        "dt": [(1, ns, END_LENGTH) for ns in (1, 2, 4, 8)],
+        "dx": [(1, 8, END_LENGTH), (2, 4, END_LENGTH), (4, 2, END_LENGTH)],   # same dt
+        "end": [(1, 2, e) for e in (7.5, 15.0, 30.0, 60.0)],
+        "aliasing": [(1, ns, END_LENGTH) for ns in (2.0, 2.05, 2.37, 2.5)],
+    }
+    shear = dict(case, G=SHEAR_G)
+    series_case = {name: case for name in series}
+    series["dx_shear"] = series["dx"]                    # the P-Delta string: its own order
+    series_case["dx_shear"] = shear
+    base_n = int(round(2 * math.pi / case["kappa"] / BASE_DX))
+    for name, runs in series.items():
+        res = []
+        for f, ns, end in runs:
+            r = _run(series_case[name], f, ns, end)
+            res.append(r)
+            if progress:
+                progress(f"{name}: n = {r['n']}, steps/element = {ns:g}, end = {end:g} m: "
+                         f"mean {r['mean']:.10e}, rms {r['rms_mean']:.10e}, period change "
+                         f"{r['period_change']:.1e} ({r['wall']:.1f} s)")
+        out[name] = res
+    for name in ("dt", "dx", "dx_shear"):
+        out[name + "_order"] = {k: _order([r[k] for r in out[name]]) for k in QUANTITIES}
+    out["base_elements_per_wavelength"] = base_n
+    return out
+
+
+def measured_orders(study: dict, shear: bool = False) -> dict:
+    """(p, q) per quantity: the last observed dx and dt orders, rounded to integers (dx from
+    the shear-layer series if ``shear``: the geometric stiffness converges at its own rate)."""
+    dx = study["dx_shear_order" if shear else "dx_order"]
+    return {k: (int(round(dx[k][-1])), int(round(study["dt_order"][k][-1]))) for k in QUANTITIES}
+
+
+def _versions() -> dict:
+    import numpy, scipy
+    from .sweep import code_version
+    return dict(python=platform.python_version(), numpy=numpy.__version__, scipy=scipy.__version__,
+                openseespy=_os.opensees_version(), trackvib_code_version=code_version(),
+                machine=platform.machine())
+
+
+def store(path=DATA_FILE, cases=None, progress=print) -> dict:
+    """Run the convergence study and every case (OpenSees and the book's side) and write
+    ``path`` (JSON, with the command, versions and code version)."""
+    if not _os.available():
+        raise ParameterError(f"openseespy does not import: {_os.IMPORT_ERROR}")
+    t0 = time.perf_counter()
+    study = convergence_study(progress=progress)
+    orders = {"no_shear": measured_orders(study), "shear": measured_orders(study, shear=True)}
+    rows = []
+    for i, case in enumerate(CASES if cases is None else cases):
+        used = orders["shear" if case["G"] > 0 else "no_shear"]
+        row = dict(case=case, orders=used, opensees=opensees_side(case, used), book=book_side(case))
+        rows.append(row)
+        if progress:
+            e, b = row["opensees"]["extrapolated"], row["book"]["periodic"]
+            progress(f"case {i + 1}: {case}: rms_mean OpenSees {e['rms_mean']:.10e} periodic "
+                     f"{b['rms_mean']:.10e}; OpenSees {row['opensees']['wall']:.1f} s, "
+                     f"periodic {b['wall']:.3f} s")
+    data = dict(command="python -m trackvib store opensees", created=datetime.now(timezone.utc)
+                .strftime("%Y-%m-%d %H:%M UTC"), versions=_versions(),
+                settings=dict(base_dx=BASE_DX, steps_per_element=STEPS_PER_ELEMENT,
+                              travel_time=TRAVEL_TIME, end_length=END_LENGTH, shear_G=SHEAR_G),
+                orders=orders, convergence=study, cases=rows,
+                total_wall=time.perf_counter() - t0)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=1) + "\n")
+    return data
+
+
+def load(path=DATA_FILE) -> dict:
+    """The stored results (:func:`store`)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"no stored OpenSees results at {path}; run "
+                             f"'python -m trackvib store opensees'")
+    return json.loads(path.read_text())
