@@ -22,6 +22,7 @@ parts:
       - file: book/periodic
       - file: book/fixed_frame
       - file: book/montecarlo
+      - file: book/second_order
   - caption: The reproduction report
     chapters:
       - file: book/report

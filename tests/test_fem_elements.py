@@ -22,6 +22,7 @@ def _sympy_shapes():
     return x, L, N
 
 
+@pytest.mark.slow                        # sympy integration, ~2.5 s
 def test_matrices_match_sympy_integration():
     track = tv.preset("verification")
     x, L, N = _sympy_shapes()
@@ -74,6 +75,7 @@ def test_rigid_body_and_patch():
     assert not np.allclose(C3, C3.T) and not np.allclose(K3, K3.T)
 
 
+@pytest.mark.slow                        # sympy integration, ~3 s
 def test_exponential_gram_closed_form():
     x, L, N = _sympy_shapes()
     kap = s.Rational(37, 10)
@@ -89,7 +91,7 @@ def test_linear_gram():
     assert np.allclose(g[0] + g[1], mass_gram(L_E), rtol=1e-13)
     # a linear field k = x/L reproduced against high-order quadrature
     xq, wq = np.polynomial.legendre.leggauss(20)
-    xq = 0.5 * L_E * (xq + 1); wq = 0.5 * L_E * wq
+    xq, wq = 0.5 * L_E * (xq + 1), 0.5 * L_E * wq
     N = shape_functions(xq, L_E)
     ref = np.einsum("q,qi,qj->ij", wq * xq / L_E, N, N)
     assert np.allclose(g[1], ref, rtol=1e-12)
