@@ -22,6 +22,7 @@ from trackvib import opensees
 
 
 def main():
+    """Run the benchmark (see the module docstring)."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--store", action="store_true", help="run the whole cross-check and store it")
     ap.add_argument("--cases", type=int, nargs="+", help="case indices (default: all)")

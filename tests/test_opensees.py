@@ -1,8 +1,5 @@
 """The fixed-frame cross-check: the extrapolation formula, the stored OpenSees results
 (book/data/opensees_cases.json) against a fresh run, and the book's side against them."""
-import math
-
-import numpy as np
 import pytest
 
 from trackvib import crosscheck as cc
@@ -20,7 +17,8 @@ def test_extrapolate_recovers_the_limit_of_a_power_law():
     # E = U + a dx^p + b dt^q exactly: the three-run formula returns U (independent of a, b)
     U, a, b, dx, dt = -2.1e-3, 3.0e-2, -7.0e1, 0.5, 4e-3
     for p, q in ((2, 2), (3, 2), (4, 1)):
-        E = lambda h, k: dict((key, U + a * h ** p + b * k ** q) for key in cc.QUANTITIES)
+        def E(h, k, p=p, q=q):
+            return {key: U + a * h ** p + b * k ** q for key in cc.QUANTITIES}
         out = cc.extrapolate(E(dx, dt), E(dx, dt / 2), E(dx / 2, dt / 2),
                              {k: (p, q) for k in cc.QUANTITIES})
         for key in cc.QUANTITIES:
@@ -59,7 +57,7 @@ def test_measured_orders_are_the_ones_used():
     for row in DATA["cases"]:
         used = DATA["orders"]["shear" if row["case"]["G"] > 0 else "no_shear"]
         assert row["orders"] == used
-    for k, (p, q) in DATA["orders"]["no_shear"].items():
+    for _k, (_p, q) in DATA["orders"]["no_shear"].items():
         assert q == 2, "Newmark's average acceleration is second order in dt"
 
 

@@ -22,7 +22,6 @@ from __future__ import annotations
 import json
 import math
 import platform
-import sys
 import time
 from datetime import datetime, timezone
 from pathlib import Path
@@ -203,7 +202,8 @@ def measured_orders(study: dict, shear: bool = False) -> dict:
 
 
 def _versions() -> dict:
-    import numpy, scipy
+    import numpy
+    import scipy
     from .sweep import code_version
     return dict(python=platform.python_version(), numpy=numpy.__version__, scipy=scipy.__version__,
                 openseespy=_os.opensees_version(), trackvib_code_version=code_version(),
