@@ -1,4 +1,4 @@
-r"""Executable derivations (sympy) of Eq. (6), the dispersion relation, Eq. (10) and Eq. (15).
+r"""Executable derivations (sympy) of Eq. (6), the dispersion relation, Eqs. (10), (11) and (15).
 
 Each function returns sympy objects, so the model chapter can display them and the
 tests can check them against the numerical code in :mod:`trackvib.dispersion`.
@@ -19,7 +19,8 @@ import sympy as sp
 
 __all__ = ["symbols", "fixed_frame_operator", "moving_frame_operator_eq6",
            "galilean_check", "dispersion_polynomial", "quasistatic_polynomial",
-           "critical_velocity_symbolic"]
+           "critical_velocity_symbolic", "jump_conditions", "eq11_from_jump_conditions",
+           "eq11_as_printed"]
 
 
 def symbols():
@@ -108,3 +109,63 @@ def critical_velocity_symbolic():
     disc = sp.factor(b ** 2 - 4 * a * c)
     (vcr,) = sp.solve(sp.Eq(b, 2 * sp.sqrt(a * c)), s["v"])
     return disc, sp.simplify(vcr)
+
+
+def jump_conditions():
+    r"""The jump conditions at the load from Eq. (8), in the sense of distributions.
+
+    A deflection that solves the homogeneous Eq. (8) on each side of :math:`\tilde x = 0` has
+    the distributional derivatives
+    :math:`\bar u^{(k)} = \{\bar u^{(k)}\} + \sum_{i<k} J_i\,\delta^{(k-1-i)}`, with
+    :math:`J_i = [\bar u^{(i)}]_{0^-}^{0^+}` the jumps.  Inserted into the left-hand side of
+    Eq. (8), the regular parts cancel and the coefficients of the third, second and first
+    derivative of the delta and of the delta itself must equal those of the load
+    :math:`-m_0 g\,\delta`.
+
+    Returns ``(equations, solution)``: the four equations (sympy ``Eq``, highest derivative
+    of the delta first) and their solution for the jumps ``{J0: ..., J3: ...}``.
+    """
+    s = symbols()
+    EI, m, G, gam, D, v = (s[n] for n in ("EI", "m", "G", "gamma", "D", "v"))
+    m0g = sp.symbols("m0g", positive=True)
+    J = sp.symbols("J0:4")
+    delta = sp.symbols("delta0:4")          # delta0 = delta, delta1 = delta', ...
+
+    def singular(k):
+        """Singular part of the k-th distributional derivative."""
+        return sum(J[i] * delta[k - 1 - i] for i in range(k))
+
+    coeffs = {4: EI, 3: v * D, 2: m * v ** 2 - G, 1: -v * gam}     # Eq. (8); kbar u has no jump term
+    lhs = sp.expand(sum(c * singular(k) for k, c in coeffs.items()))
+    rhs = -m0g * delta[0]
+    equations = [sp.Eq(lhs.coeff(delta[r]), sp.expand(rhs).coeff(delta[r])) for r in (3, 2, 1, 0)]
+    solution = sp.solve(equations, J, dict=True)[0]
+    return equations, solution
+
+
+def eq11_from_jump_conditions():
+    r"""Eq. (11) derived: insert :math:`\bar u = -m_0 g\sum_n \bar U_n e^{\bar K_n\tilde x}`
+    (n = 1, 2 behind, n = 3, 4 in front) into the jumps of :func:`jump_conditions`.
+
+    Returns ``(A, b)``, sympy matrices with :math:`A\,[\bar U_1 \dots \bar U_4]^T = b`.
+    """
+    m0g = sp.symbols("m0g", positive=True)
+    K = sp.symbols("Kbar1:5")
+    U = sp.symbols("Ubar1:5")
+    _, jumps = jump_conditions()
+    J = sp.symbols("J0:4")
+    # jump of the d-th derivative of -m0 g sum U e^{K x} at x = 0: front minus behind
+    jump = [-m0g * (sum(U[n] * K[n] ** d for n in (2, 3)) - sum(U[n] * K[n] ** d for n in (0, 1)))
+            for d in range(4)]
+    A, b = sp.linear_eq_to_matrix([sp.expand(jump[d] - jumps[J[d]]) for d in range(4)], U)
+    # divide by -m0 g: the unknowns are the amplitudes per unit load, as in the paper
+    return (A / -m0g).applyfunc(sp.simplify), (b / -m0g).applyfunc(sp.simplify)
+
+
+def eq11_as_printed():
+    """The matrix and right-hand side of Eq. (11) as printed in the paper."""
+    K = sp.symbols("Kbar1:5")
+    EI = symbols()["EI"]
+    A = sp.Matrix([[(-1 if n < 2 else 1) * K[n] ** d for n in range(4)] for d in range(4)])
+    b = sp.Matrix([0, 0, 0, 1 / EI])
+    return A, b
