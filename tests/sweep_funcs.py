@@ -1,6 +1,5 @@
 """Module-level functions for tests/test_sweep.py (workers must be able to import them)."""
 import os
-from pathlib import Path
 
 
 def square_logged(x, log, fail_at=None):
