@@ -40,7 +40,8 @@ the beam response to the equivalent load alone.  Two ways to get :math:`H_{USK}`
     uniform grid through :math:`\tilde x = 0` covering the length :math:`L_P` where
     :math:`|\bar u|` exceeds ``tol`` times its maximum; each load excites the backward waves
     (n = 1, 2) at points behind it and the forward waves (n = 3, 4) in front.  It converges
-    to the exact form as :math:`O(\Delta\tilde x^2)`.
+    to the exact form as :math:`O(\Delta\tilde x^4)` (the trapezoidal rule of the convolution,
+    whose integrand has its first kink in the third derivative: Euler-Maclaurin).
 
 A real harmonic :math:`k(x) = \bar k\,(1 + A\cos\kappa x)` is the sum of the two components
 :math:`\omega = \pm\kappa v` of Eq. (19) with :math:`K = \bar k A/2` each; because

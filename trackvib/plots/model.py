@@ -10,6 +10,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
+from ..field import sample_ou
+
 __all__ = ["model_sketch"]
 
 
@@ -56,7 +58,6 @@ def model_sketch(stiffness=None, seed=2003):
     """
     xs = np.arange(-5.5, 5.6, 1.0)
     if stiffness is None:
-        from ..field import sample_ou
         stiffness = 1.0 + sample_ou(xs.size, 1.0, 2.0, 0.3, seed=seed)
     stiffness = np.clip(np.asarray(stiffness, dtype=float), 0.2, None)
     fig, ax = plt.subplots(figsize=(10, 5.2))
