@@ -96,3 +96,16 @@ def test_force_psam_sigma_beam_only():
     assert math.isfinite(r.err_u) and abs(r.err_u) < 5.0      # V = 0.1: a small correction
     su = sigma_bar(FORCE, [50.0], 5.0)[1][0]
     assert r.sigma_u == pytest.approx(su, rel=1e-3)           # placement quadrature vs spectra
+
+
+def test_soft_suspension_tends_to_the_force_second_order():
+    # the second-order coefficient of the beam (Volterra kernels through the same vehicle
+    # coupling): the soft-suspension values approach the force's like omega0
+    from trackvib.second_order import coefficients
+    n = ((2, 8), (2, 8))
+    cf = coefficients(FORCE, 50.0, 5.0, n)
+    assert cf.I1_z == 0.0 and math.isfinite(cf.c2_u)
+    err = [abs(coefficients(TRACK.replace(omega0=w0), 50.0, 5.0, n).c2_u / cf.c2_u - 1)
+           for w0 in (0.1, 0.01, 0.001)]
+    ratios = np.array(err[:-1]) / np.array(err[1:])
+    assert np.all((ratios > 8) & (ratios < 12)), err

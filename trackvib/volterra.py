@@ -195,11 +195,14 @@ def convolve(track: Track, v: float, omega, q: Waves, green=None):
         cb, cf = cb[..., :M + 1], cf[..., :M + 1]
     us = Waves(np.concatenate([p, lam[..., :2]], -1), cb, np.concatenate([r, lam[..., 2:]], -1), cf)
     # the vehicle, Eqs. (24)-(26), and its contact force m0 omega^2 Z on the beam, Eq. (28)
-    m0, c0, k0 = track.vehicle.m0, track.c0, track.k0
+    m0, c0, k0 = track.vehicle.m0, track.vehicle.contact_damping, track.vehicle.contact_stiffness
     G0 = U[..., :2].sum(-1)
     D = (k0 - 1j * omega * c0 - omega ** 2 * m0) + (1j * omega ** 3 * m0 * c0
                                                   - omega ** 2 * m0 * k0) * G0
-    Z = (k0 - 1j * omega * c0) * us.at0() / D
+    if track.vehicle.is_force:              # no suspension: no vehicle response (and D = 0 at omega = 0)
+        Z = np.zeros_like(us.at0())
+    else:
+        Z = (k0 - 1j * omega * c0) * us.at0() / D
     f = (m0 * omega ** 2 * Z)[..., None]
     us.cb[..., Tb:, 0] += f * U[..., :2]
     us.cf[..., Tf:, 0] += f * U[..., 2:]
@@ -290,7 +293,7 @@ def chain_grid(track: Track, v: float, kappas, dx: float, length_behind: float,
     i0 = jb
     d = np.arange(-(x.size - 1), x.size) * dx
     h = u_bar(track, v, x).astype(complex)
-    m0, c0, k0 = track.vehicle.m0, track.c0, track.k0
+    m0, c0, k0 = track.vehicle.m0, track.vehicle.contact_damping, track.vehicle.contact_stiffness
     om, us, zs = 0.0, [], []
     for kap in np.asarray(kappas, float):
         om = om + kap * v
@@ -301,7 +304,7 @@ def chain_grid(track: Track, v: float, kappas, dx: float, length_behind: float,
         u = dx * full[x.size - 1:2 * x.size - 1]
         G0 = green_function(track, v, om, 0.0)
         D = (k0 - 1j * om * c0 - om ** 2 * m0) + (1j * om ** 3 * m0 * c0 - om ** 2 * m0 * k0) * G0
-        Z = (k0 - 1j * om * c0) * u[i0] / D
+        Z = 0.0 * u[i0] if track.vehicle.is_force else (k0 - 1j * om * c0) * u[i0] / D
         h = u + m0 * om ** 2 * Z * green_function(track, v, om, x)
         us.append(h[i0])
         zs.append(Z)
