@@ -1,10 +1,13 @@
 """Newmark integration: stationarity, rules, agreement with the exact periodic state."""
+import numpy as np
 import pytest
 
 import trackvib as tv
+from trackvib.dispersion import operator_coefficients
 from trackvib.fem.assembly import default_domain
 from trackvib.fem.newmark import StationarityError, integrate, newmark_model, rules
 from trackvib.fem.periodic import harmonic_balance
+from trackvib.psam import first_order_mesh_error
 
 TRACK = tv.preset("verification")
 
@@ -30,12 +33,37 @@ def test_newmark_converges_to_periodic_state(v, kappa, A):
     assert abs(r2.rms_u / hb.rms_u - 1) < 1.5e-3
 
 
-def test_whole_number_of_steps_and_rules():
+@pytest.mark.parametrize("v,kappa", [(25.0, 0.05), (50.0, 0.2), (93.0, 0.3), (100.0, 0.5), (100.0, 2.0)])
+def test_rules_wavelength_and_accuracy(v, kappa):
+    """What the paper's rules deliver, by independent routes: the flexural wavelength they
+    use is 2 pi / max |K| of the roots of the dispersion quartic found by numpy.roots (not
+    the package's root finder) at omega = 0 and kappa v; and their largest element keeps the
+    FE first-order response within 1 % of the closed form (measured 0.06-0.83 % for these
+    cases with the paper's weak form), and halving it cuts the error by 4 to 8 (measured
+    orders 1.94-3.01; the paper's form converges as Le^2)."""
+    r = rules(TRACK, v, kappa)
+    K = [np.roots(operator_coefficients(TRACK, v, w)) for w in (0.0, kappa * v)]
+    lam = 2 * np.pi / max(np.abs(K[0]).max(), np.abs(K[1]).max())
+    assert r.flexural_wavelength == pytest.approx(lam, rel=1e-10)
+    e1 = first_order_mesh_error(TRACK, v, kappa, r.Le_max, form="paper")
+    e2 = first_order_mesh_error(TRACK, v, kappa, r.Le_max / 2, form="paper")
+    assert e1 < 1e-2
+    assert 1.9 < np.log2(e1 / e2) < 3.1
+
+
+def test_rules_are_enforced_at_their_limits():
     r = rules(TRACK, 50.0, 0.2)
-    assert r.dt_max <= 0.5 * r.Le_max / 50.0 + 1e-15            # Courant 0.5 for c = v
-    assert r.dt_max <= 1.0 / 100 + 1e-15                        # 100 steps per vehicle period
-    assert r.Le_max <= r.stiffness_wavelength / 10 + 1e-12
-    assert r.Le_max <= r.flexural_wavelength / 5 + 1e-12
+    model = _model(50.0, 0.2)
+    integrate(model, 0.2, 0.01, dt=r.dt_max, max_periods=3, require_stationary=False)
+    with pytest.raises(tv.ParameterError, match="violates the discretisation rules"):
+        integrate(model, 0.2, 0.01, dt=1.01 * r.dt_max, max_periods=3, require_stationary=False)
+    newmark_model(TRACK, 50.0, 0.2, Le=r.Le_max)
+    with pytest.raises(tv.ParameterError, match="violates the discretisation rules"):
+        newmark_model(TRACK, 50.0, 0.2, Le=1.01 * r.Le_max)
+
+
+def test_whole_number_of_steps():
+    r = rules(TRACK, 50.0, 0.2)
     model = _model(50.0, 0.2)
     res = integrate(model, 0.2, 0.01, max_periods=5, require_stationary=False)
     assert res.steps_per_period * res.dt == pytest.approx(r.period, rel=1e-12)
