@@ -228,7 +228,21 @@ def test_negative_stiffness_policy(track, setup, first_order):
     assert a.negatives == c.negatives                 # same field, same count
     assert 0 < a.negatives["excursions"] <= a.negatives["points"]
     assert a.sigma_z != c.sigma_z                     # clipping acts
-    assert mc.negative_fraction(0.3) == pytest.approx(4.29e-4, rel=1e-2)
+
+
+def test_negative_fraction_against_the_sampled_field():
+    """P(kbar + k < 0) = Phi(-1/V) against the fraction of negative points of the sampled
+    field itself (400 realisations x 1000 points spaced x_c, V = 0.45).  Neighbours are
+    correlated (rho = e^-1), which widens the binomial standard error by at most
+    sqrt((1 + rho) / (1 - rho)); 4 such errors are 8 % of the fraction, whereas a wrong
+    reading such as Phi(-1/(sqrt(2) V)) would be off by a factor 4."""
+    from trackvib.field import sample_ou
+    V = 0.45
+    k = sample_ou(1000, XC, XC, size=400, seed=7)          # sigma_k = 1: k / kbar = 1 + V k
+    frac = float(np.mean(1 + V * k < 0))
+    p, rho = mc.negative_fraction(V), math.exp(-1.0)
+    se = math.sqrt(p * (1 - p) / k.size * (1 + rho) / (1 - rho))
+    assert abs(frac - p) < 4 * se, (frac, p, se)
 
 
 @pytest.mark.parametrize("kw, name", [
