@@ -109,3 +109,11 @@ def test_soft_suspension_tends_to_the_force_second_order():
            for w0 in (0.1, 0.01, 0.001)]
     ratios = np.array(err[:-1]) / np.array(err[1:])
     assert np.all((ratios > 8) & (ratios < 12)), err
+
+
+def test_cli_second_order_with_the_force(capsys):
+    # the vehicle's coefficients are undefined for the force (null in JSON), the beam's not
+    assert main(["sigma", "--v", "50", "--xc", "5", "--order", "2", "--vehicle", "force", "--json"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj["c2_z"] == [None] and obj["c2_z_psam"] == [None]
+    assert math.isfinite(obj["c2_u"][0])

@@ -281,13 +281,14 @@ def _run_sigma(args):
         from .second_order import coefficients
         res = [coefficients(track, v, args.xc).as_dict() for v in args.v]
         keys = ("c2_z", "c2_u", "c2_z_psam", "c2_u_psam", "mean_shift_u")
-        for k in keys:
-            obj[k] = [float(r[k]) for r in res]
+        for k in keys:                  # None: undefined (the moving force has no vehicle response)
+            obj[k] = [None if r[k] is None else float(r[k]) for r in res]
         obj["order"] = 2
         lines.append("second order (sigma/sigma_1 - 1 = c2 V^2; P-SAM: harmonic sqrt(2) V kbar; "
                      "mean shift E[u_2]/(V^2 u_bar(0)))")
         lines.append(f"{'v [m/s]':<10}" + "".join(f"{k:>14}" for k in keys))
-        lines += [f"{v:<10g}" + "".join(f"{r[k]:>14.6f}" for k in keys)
+        lines += [f"{v:<10g}" + "".join(f"{'n/a':>14}" if r[k] is None else f"{r[k]:>14.6f}"
+                                        for k in keys)
                   for v, r in zip(args.v, res)]
     _emit(args, obj, lines)
 

@@ -84,8 +84,9 @@ class SecondOrder:
 
     @property
     def c2_z(self):
-        """c2 of the vehicle: (I2_z + 3 I3_z) / I1_z."""
-        return (self.I2_z + 3 * self.I3_z) / self.I1_z
+        """c2 of the vehicle: (I2_z + 3 I3_z) / I1_z (None for the moving force: no vehicle
+        response, I1_z = 0)."""
+        return None if self.I1_z == 0 else (self.I2_z + 3 * self.I3_z) / self.I1_z
 
     @property
     def c2_u(self):
@@ -94,8 +95,8 @@ class SecondOrder:
 
     @property
     def c2_z_psam(self):
-        """The P-SAM's coefficient for the vehicle: P_z / (2 I1_z)."""
-        return self.P_z / (2 * self.I1_z)
+        """The P-SAM's coefficient for the vehicle: P_z / (2 I1_z) (None for the moving force)."""
+        return None if self.I1_z == 0 else self.P_z / (2 * self.I1_z)
 
     @property
     def c2_u_psam(self):
