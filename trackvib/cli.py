@@ -293,6 +293,68 @@ def _run_sigma(args):
     _emit(args, obj, lines)
 
 
+# --- montecarlo (the excess of the total sigma over first order) -----------------------------
+def _add_montecarlo(sub):
+    p = sub.add_parser("montecarlo", help="Monte Carlo excess sigma/sigma_1 - 1 of z and u(0)",
+                       description="Monte Carlo simulation of the full parametric FE model with the "
+                                   "Gaussian stiffness field (trackvib.montecarlo): the excess "
+                                   "sigma/sigma_1 - 1 of z and u(0) in % (sigma about the mean, "
+                                   "sigma_1 the exact first-order value of the discrete model), "
+                                   "with 95 % intervals over independent realisations and the "
+                                   "control-variate cascade y1^2, 2 y1 y2 "
+                                   "(trackvib.montecarlo.excess).  Progress on a terminal; the "
+                                   "chunks are checkpointed in the result cache, so an "
+                                   "interrupted run resumes.")
+    add_track_options(p)
+    p.add_argument("--v", type=_float, required=True, metavar="V", help="vehicle speed [m/s], > 0")
+    p.add_argument("--V", type=_float, required=True, metavar="VAR",
+                   help="variation coefficient sigma_k / kbar of the stiffness, > 0")
+    p.add_argument("--xc", type=_float, required=True, metavar="XC",
+                   help="correlation length of the stiffness field [m], > 0")
+    p.add_argument("--realisations", type=int, default=16, metavar="N",
+                   help="independent realisations, >= 2 (default 16)")
+    p.add_argument("--duration", type=_float, default=20.0, metavar="T",
+                   help="recorded time per realisation after the burn-in [s], > 0 (default 20)")
+    p.add_argument("--burn-in", type=_float, default=4.0, metavar="T",
+                   help="burn-in time per realisation [s], >= 0 (default 4)")
+    p.add_argument("--seed", type=int, default=2011, help="seed of the field streams (default 2011)")
+    p.add_argument("--jobs", type=int, default=1, metavar="J",
+                   help="processes (joblib; default 1)")
+    return p
+
+
+def _run_montecarlo(args):
+    from .cache import cache_dir
+    from .montecarlo.excess import excess
+    from .params import Field
+    track = track_from_args(args)
+    if args.jobs < 1:
+        raise ParameterError(f"--jobs must be >= 1, got {args.jobs}")
+    field = Field(xc=args.xc)
+    out = excess(track, args.v, field, args.V, n_real=args.realisations, duration=args.duration,
+                 burn_in=args.burn_in, seed=args.seed, n_jobs=args.jobs,
+                 cache=str(cache_dir() / "montecarlo"), progress=True,
+                 desc=f"monte carlo v = {args.v:g}, V = {args.V:g}")
+    res = out["result"]
+    pct = lambda c: [100 * c.lo, 100 * c.hi]
+    cz, cu = out["z"]["cascade"], out["u"]["cascade"]
+    obj = {"v": args.v, "V": args.V, "xc": args.xc, "realisations": res.n_real,
+           "duration": res.duration, "burn_in": res.burn_in, "seed": args.seed,
+           "excess_z": 100 * cz.value, "excess_u": 100 * cu.value, "ci_z": pct(cz), "ci_u": pct(cu),
+           "level": 0.95, "units": "%", "sigma1_z_bar": res.first_order_z / res.sigma_k,
+           "sigma1_u_bar": res.first_order_u / res.sigma_k,
+           "negative_points": res.negatives["points"]}
+    lines = [f"Monte Carlo at v = {args.v:g} m/s, V = {args.V:g}, x_c = {args.xc:g} m: "
+             f"{res.n_real} realisations x {res.duration:g} s (+ {res.burn_in:g} s burn-in)",
+             "excess sigma/sigma_1 - 1 [%] with 95 % interval:",
+             f"  z     {obj['excess_z']:+.3f}  [{obj['ci_z'][0]:+.3f}, {obj['ci_z'][1]:+.3f}]",
+             f"  u(0)  {obj['excess_u']:+.3f}  [{obj['ci_u'][0]:+.3f}, {obj['ci_u'][1]:+.3f}]"]
+    if res.negatives["points"]:
+        lines.append(f"  the Gaussian stiffness was negative at {res.negatives['points']} grid "
+                     "points (kept)")
+    _emit(args, obj, lines)
+
+
 # --- cache (the on-disk result cache) ---------------------------------------------------------
 def _add_cache(sub):
     p = sub.add_parser("cache", help="inspect or prune the result cache",
@@ -339,14 +401,33 @@ def _add_store(sub):
                                    "force (convergence study and every case, with the book's "
                                    "periodic and Newmark values and wall times), written to "
                                    "book/data/opensees_cases.json (tens of minutes; needs "
-                                   "openseespy and the system BLAS/LAPACK).")
-    p.add_argument("what", choices=("opensees",), help="which study")
+                                   "openseespy and the system BLAS/LAPACK).  montecarlo: the Monte "
+                                   "Carlo excess of the total sigma over first order at v = 50 m/s, "
+                                   "V = 0.1, 0.2, 0.3 (trackvib.montecarlo.stored), written to "
+                                   "trackvib/data/montecarlo_excess.npz (a few minutes on 2 cores; "
+                                   "resumable through the result cache).")
+    p.add_argument("what", choices=("opensees", "montecarlo"), help="which study")
+    p.add_argument("--jobs", type=int, default=2, metavar="J",
+                   help="montecarlo: processes (default 2)")
     p.add_argument("--out", metavar="PATH", help="output file (default: the book's data file)")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     return p
 
 
 def _run_store(args):
+    if args.what == "montecarlo":
+        from .cache import cache_dir
+        from .montecarlo import stored
+        path = stored.DATA_FILE if args.out is None else args.out
+        if args.jobs < 1:
+            raise ParameterError(f"--jobs must be >= 1, got {args.jobs}")
+        data = stored.store(path, n_jobs=args.jobs, cache=str(cache_dir() / "montecarlo"))
+        summ = stored.summary(data)
+        wall = sum(e["wall"] for e in summ.values())
+        _emit(args, {"path": str(path), "V": list(summ), "wall": wall,
+                     "cpu": sum(e["cpu"] for e in summ.values())},
+              [f"wrote {path}: V = {', '.join(f'{V:g}' for V in summ)} in {wall:.0f} s"])
+        return
     from . import crosscheck
     path = crosscheck.DATA_FILE if args.out is None else args.out
     data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
@@ -360,6 +441,7 @@ COMMANDS = {
     "rms": (_add_rms, _run_rms),
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
+    "montecarlo": (_add_montecarlo, _run_montecarlo),
     "cache": (_add_cache, _run_cache),
     "store": (_add_store, _run_store),
 }
@@ -372,8 +454,10 @@ EXAMPLES = """examples:
   python -m trackvib sigma --v 50 93 --xc 5 --order 2 --json
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
+  python -m trackvib montecarlo --v 50 --V 0.1 --xc 5 --realisations 16 --json
   python -m trackvib cache info
   python -m trackvib store opensees
+  python -m trackvib store montecarlo
 
 Each computing command takes the TRACK options (--preset NAME and overrides such as --EI,
 --kbar); COMMAND --help lists them.

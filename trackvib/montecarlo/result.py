@@ -79,6 +79,11 @@ class MCResult:
     batch_s2: np.ndarray = _dcfield(repr=False)    # sums of squares
     series_t: np.ndarray = _dcfield(repr=False)
     series: np.ndarray = _dcfield(repr=False)      # (4, store_real, steps): z, u, z1, u1
+    #: with ``cascade=True``: rows 4, 5 of batch_s1/batch_s2/series are z2, u2 (second-order
+    #: terms), and batch_s12 (2, R, B) the batch sums of z1 z2 and u1 u2
+    batch_s12: np.ndarray = _dcfield(default=None, repr=False)
+    #: CPU time [s] of the simulation (summed over the worker processes; this call's chunks)
+    cpu_time: float = 0.0
 
     def bar(self, name) -> CI:
         """``name`` ('sigma_z', 'rms_u_cv', ...) divided by sigma_k (Eq. 44) [m^3/N]."""

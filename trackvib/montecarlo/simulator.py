@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import time
 from pathlib import Path
 
 import numpy as np
@@ -89,7 +90,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
              max_chunks=None, store_real: int = 1, max_iter: int = 30,
              tol: float = 1e-15, dt=None, first_order=None,
              desc: str = "monte carlo", stream=None, n_groups: int = 1,
-             n_jobs: int = 1) -> MCResult:
+             n_jobs: int = 1, backend=None, cascade: bool = False) -> MCResult:
     """Monte Carlo run: ``n_real`` independent realisations simulated together.
 
     Parameters
@@ -114,8 +115,14 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
         (default: computed by :func:`~trackvib.montecarlo.first_order_sigma`).
     n_groups, n_jobs : the realisations are split into ``n_groups`` groups (each simulated
         as one multi-right-hand-side system, checkpointed on its own), run on ``n_jobs``
-        processes through :func:`trackvib.sweep.sweep`.  The result depends on the grouping
-        (at round-off, through the iteration stopping test) but never on ``n_jobs``.
+        processes through :func:`trackvib.sweep.sweep` (``backend="dask"``: on a Dask cluster).
+        The result depends on the grouping (at round-off, through the iteration stopping
+        test) but never on ``n_jobs``.
+    cascade : also integrate the second-order term :math:`y_2` of the perturbation series on
+        the same field, :math:`M\ddot y_2 + C\dot y_2 + (\bar K + K_b)y_2 = -\hat K y_1`
+        (the same Newmark recursion), and record the batch sums of :math:`y_1 y_2`
+        (``MCResult.batch_s12``), the zero-mean control variate of
+        :mod:`trackvib.montecarlo.excess`.
     stream : for tests only -- a callable ``(h, n_back, R)`` returning an object with the
         methods ``window(lo, hi)`` and ``unchecked()`` of the OU stream (e.g. a deterministic
         harmonic); the result then refers to that field.
@@ -152,6 +159,9 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
                   n_rec_b=n_rec_b, chunk_batches=chunk_batches, seed=int(seed),
                   negative=negative, store_real=int(store_real) if g == 0 else 0,
                   max_iter=int(max_iter), tol=float(tol)) for g in range(n_groups)]
+    if cascade:
+        for t in tasks:
+            t["cascade"] = True
     run_kw = dict(cache=None if cache is None else str(cache), max_chunks=max_chunks,
                   stream=stream)
     if n_groups == 1 or n_jobs == 1:
@@ -163,7 +173,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
         if stream is not None:
             raise ParameterError("stream: test streams run with n_jobs = 1 only")
         parts = sweep(_run_group, [dict(t, **run_kw, progress=False, desc="") for t in tasks],
-                      n_jobs=n_jobs, progress=progress, desc=desc)
+                      n_jobs=n_jobs, backend=backend, progress=progress, desc=desc)
     if any(p is None for p in parts):
         return None
     if first_order is None:
@@ -171,6 +181,8 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
     var1z, var1u = (first_order[0] * sigma_k) ** 2, (first_order[1] * sigma_k) ** 2
     s1 = np.concatenate([p["s1"] for p in parts], axis=1)[:, :, n_burn_b:]
     s2 = np.concatenate([p["s2"] for p in parts], axis=1)[:, :, n_burn_b:]
+    s12 = (np.concatenate([p["s12"] for p in parts], axis=1)[:, :, n_burn_b:] if cascade
+           else None)
     stz, stu = batch_ci(s1[0], s2[0], nbs), batch_ci(s1[1], s2[1], nbs)
     f1z, f1u = batch_ci(s1[2], s2[2], nbs), batch_ci(s1[3], s2[3], nbs)
     cvz = batch_ci_cv(s1[0], s2[0], s1[2], s2[2], nbs, var1z)
@@ -203,14 +215,16 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
         chunks_computed=sum(p["computed"] for p in parts),
         chunks_loaded=sum(p["loaded"] for p in parts),
         zbar=float(mdl.abar[mdl.iz]), ubar=float(mdl.abar[mdl.iu]),
-        batch_s1=s1, batch_s2=s2, series_t=t, series=ser)
+        batch_s1=s1, batch_s2=s2, series_t=t, series=ser, batch_s12=s12,
+        cpu_time=sum(p["cpu"] for p in parts))
 
 
 def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batches, seed,
                negative, store_real, max_iter, tol, cache=None, max_chunks=None,
-               stream=None, progress=True, desc=""):
+               stream=None, progress=True, desc="", cascade=False):
     """One group of realisations, chunk by chunk, with checkpoints in ``cache``.
     Returns the raw batch sums etc. (None if stopped by ``max_chunks``)."""
+    cpu0 = time.process_time()
     mdl = ParametricModel(track, v, setup)
     sigma_k = V * track.kbar
     R = len(reals)
@@ -220,6 +234,10 @@ def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batc
                n_burn_b=n_burn_b, n_rec_b=n_rec_b, chunk_batches=chunk_batches,
                seed=int(seed), negative=negative, store_real=int(store_real),
                max_iter=int(max_iter), tol=float(tol))
+    if cascade:
+        cfg["cascade"] = True
+    nrec = 6 if cascade else 4
+    rows = (3 if cascade else 2) * R
     cdir = None
     if cache is not None and stream is None:
         cdir = Path(cache) / task_key(simulate, cfg)
@@ -239,8 +257,9 @@ def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batc
     if state is None:
         st = (OUStream(SeededInnovations(seed), reals, setup.h, xc, -mdl.j_left) if stream is None
               else stream(setup.h, -mdl.j_left, R))
-        state = dict(chunk=-1, step=0, Y=np.zeros((2 * R, mdl.n)), Yd=np.zeros((2 * R, mdl.n)),
-                     Ydd=None, stream=st, s1=np.zeros((4, R, 0)), s2=np.zeros((4, R, 0)),
+        state = dict(chunk=-1, step=0, Y=np.zeros((rows, mdl.n)), Yd=np.zeros((rows, mdl.n)),
+                     Ydd=None, stream=st, s1=np.zeros((nrec, R, 0)), s2=np.zeros((nrec, R, 0)),
+                     s12=np.zeros((2, R, 0)), R=R,
                      neg=dict(points=0, excursions=0, generated=0, min_k=math.inf,
                               prev_neg=np.zeros(R, bool)),
                      iters=0, series=[])
@@ -252,9 +271,11 @@ def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batc
             return None
         nb_here = min(chunk_batches, n_batches - c * chunk_batches)
         _advance(mdl, state, nb_here * nbs, V, sigma_k, negative, max_iter, tol, store_real)
-        rec = state.pop("_rec").reshape(4, R, nb_here, nbs)
+        rec = state.pop("_rec").reshape(nrec, R, nb_here, nbs)
         state["s1"] = np.concatenate([state["s1"], rec.sum(-1)], axis=2)
         state["s2"] = np.concatenate([state["s2"], (rec ** 2).sum(-1)], axis=2)
+        if cascade:
+            state["s12"] = np.concatenate([state["s12"], (rec[2:4] * rec[4:6]).sum(-1)], axis=2)
         state["chunk"] = c
         computed += 1
         if cdir is not None:
@@ -265,20 +286,21 @@ def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batc
                     old.unlink(missing_ok=True)
         bar.update()
     ser = (np.concatenate(state["series"], axis=-1) if state["series"]
-           else np.zeros((4, 0, n_batches * nbs)))
-    return dict(s1=state["s1"], s2=state["s2"], series=ser, iters=state["iters"],
+           else np.zeros((nrec, 0, n_batches * nbs)))
+    return dict(s1=state["s1"], s2=state["s2"], s12=state["s12"], series=ser, iters=state["iters"],
                 neg={k: val for k, val in state["neg"].items() if k != "prev_neg"},
-                computed=computed, loaded=loaded)
+                computed=computed, loaded=loaded, cpu=time.process_time() - cpu0)
 
 
 def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter, tol, store_real):
     r"""Integrate ``nsteps`` Newmark steps (in place on ``state``).
 
     Rows 0..R-1 of the state are the full parametric model, rows R..2R-1 the linearised
-    (first-order) model on the same fields: :math:`(A_0)y_1 = r_1 - \hat K\bar a`.
+    (first-order) model on the same fields: :math:`(A_0)y_1 = r_1 - \hat K\bar a`; with the
+    cascade, rows 2R..3R-1 the second-order term: :math:`(A_0)y_2 = r_2 - \hat K y_1`.
     """
-    R2 = state["Y"].shape[0]
-    R = R2 // 2
+    R = state.get("R", state["Y"].shape[0] // 2)
+    casc = state["Y"].shape[0] == 3 * R
     n0 = state["step"]
     stream = state["stream"]
     win = stream.window(mdl.j_left + n0, mdl.j_left + n0 + nsteps + mdl.n_grid - 1)
@@ -294,8 +316,8 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         B = mdl.blocks(mdl.element_fields(kwin, 0))
         f = -mdl.scatter(mdl.apply(B, abar_e + 0.0 * mdl.gather(Y[:R])))
         a = np.ascontiguousarray(spsolve(M.tocsc(), f.T).reshape(mdl.n, R).T)
-        Ydd = np.concatenate([a, a])
-    rec = np.empty((4, R, nsteps))
+        Ydd = np.concatenate([a, a] + ([np.zeros_like(a)] if casc else []))
+    rec = np.empty((6 if casc else 4, R, nsteps))
     iters = 0
     rho_c = mdl.contraction(sigma_k)
     lu, piv = mdl.lu, mdl.piv
@@ -306,14 +328,18 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         fa = mdl.scatter(mdl.apply(B, abar_e))                   # K^ abar
         rhs = (M @ (a0 * Y + a2 * Yd + Ydd).T + C @ (a1 * Y + Yd).T).T
         rhs[:R] -= fa
-        rhs[R:] -= fa
+        rhs[R:2 * R] -= fa
         r0 = rhs[:R].copy()
         # first iterate for the full model from the Newmark predictor, solved together
         # with the linearised rows (which need no iteration)
         Yp = Y[:R] + dt * Yd[:R] + (0.5 * dt * dt) * Ydd[:R]
         rhs[:R] -= mdl.scatter(mdl.apply(B, mdl.gather(Yp)))
-        X, info = lapack.dgbtrs(lu, kl, ku, rhs.T, piv)
+        X, info = lapack.dgbtrs(lu, kl, ku, rhs[:2 * R].T, piv)
         X = X.T
+        if casc:                                                 # y2 from y1 at n+1
+            r2 = rhs[2 * R:] - mdl.scatter(mdl.apply(B, mdl.gather(X[R:])))
+            X2, info = lapack.dgbtrs(lu, kl, ku, r2.T, piv)
+            X = np.concatenate([X, X2.T])
         Yn = X[:R]
         d = np.max(np.abs(Yn - Yp))
         q = rho_c
@@ -338,8 +364,11 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         Y, Ydd = Yn, Yddn
         rec[0, :, k] = Y[:R, iz]
         rec[1, :, k] = Y[:R, iu]
-        rec[2, :, k] = Y[R:, iz]
-        rec[3, :, k] = Y[R:, iu]
+        rec[2, :, k] = Y[R:2 * R, iz]
+        rec[3, :, k] = Y[R:2 * R, iu]
+        if casc:
+            rec[4, :, k] = Y[2 * R:, iz]
+            rec[5, :, k] = Y[2 * R:, iu]
     if not (np.all(np.isfinite(Y)) and np.all(np.isfinite(Yd))):
         raise ParameterError(f"the time integration diverged (dt = {dt:.4g} s, V = {V:g}, "
                              f"negative = {negative!r})")

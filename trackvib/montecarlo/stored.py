@@ -1,0 +1,122 @@
+r"""The stored Monte Carlo run that checks the second-order theory: :func:`store`, :func:`load`.
+
+The verification track at :math:`v = 50` m/s, :math:`x_c = 5` m (the Monte Carlo chapter's
+case) for :math:`V = 0.1, 0.2, 0.3`, by :func:`~trackvib.montecarlo.excess.excess` (the
+control-variate cascade), with the run parameters of :data:`RUNS`.  ``python -m trackvib
+store montecarlo`` recomputes it and writes :data:`DATA_FILE` (numpy ``.npz``): per
+:math:`V` the per-realisation means of :func:`~trackvib.montecarlo.excess.realisation_means`,
+the exact first-order sigmas, the batch sums of the first :data:`HEAD_BATCHES` recorded
+batches of realisations 0 and 1 (so a test re-simulates them and compares), the wall and CPU
+times, and the command, code version and package versions.
+"""
+from __future__ import annotations
+
+import json
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy
+
+from ..cache import code_version
+from ..params import ParameterError
+from ..presets import preset, preset_field
+from .excess import excess, excess_from_means, realisation_means
+from .first_order import first_order_sigma
+from .setup import design
+
+__all__ = ["RUNS", "COMMON", "DATA_FILE", "HEAD_BATCHES", "HEAD_REALS", "V_VALUES", "store",
+           "load", "summary", "case"]
+
+#: the stored file
+DATA_FILE = Path(__file__).resolve().parents[1] / "data" / "montecarlo_excess.npz"
+#: speed [m/s] of the check (the Monte Carlo chapter's case, verification track and field)
+SPEED = 50.0
+V_VALUES = (0.1, 0.2, 0.3)
+#: settings shared by the three runs: 64 independent realisations in groups of 32, each with
+#: 4 s of burn-in (the transient from rest; see the Monte Carlo chapter's slowest decay),
+#: 2 s batches, the Gaussian field kept where it dips below zero (counted)
+COMMON = dict(n_real=64, burn_in=4.0, batch_time=2.0, seed=2011, negative="allow", group_size=32)
+#: recorded time per realisation [s], chosen for a 95 % half-width of about 0.15 %-points at
+#: V = 0.1 (from a pilot run); longer where the higher orders fluctuate more
+RUNS = {0.1: dict(duration=40.0), 0.2: dict(duration=48.0), 0.3: dict(duration=128.0)}
+#: the stored head: realisations 0..HEAD_REALS-1, first HEAD_BATCHES recorded batches
+HEAD_REALS = 2
+HEAD_BATCHES = 2
+COMMAND = "python -m trackvib store montecarlo"
+
+
+def case():
+    """``(track, field, v, setup, first_order)`` of the stored run."""
+    track, field = preset("verification"), preset_field("verification")
+    setup, _ = design(track, SPEED, field.xc)
+    return track, field, SPEED, setup, first_order_sigma(track, SPEED, field.xc, setup)
+
+
+def store(path=DATA_FILE, n_jobs: int = 2, cache=None, progress: bool = True) -> dict:
+    """Run the three cases and write ``path``; returns the stored arrays (as :func:`load`)."""
+    version = code_version()                 # of the code that runs (before it runs)
+    track, field, v, setup, fo = case()
+    data = {}
+    for V in V_VALUES:
+        t0 = time.perf_counter()
+        out = excess(track, v, field, V, **COMMON, **RUNS[V], cache=cache, progress=progress,
+                     n_jobs=n_jobs, setup=setup, first_order=fo, desc=f"V = {V:g}")
+        res = out["result"]
+        wall, cpu = time.perf_counter() - t0, res.cpu_time
+        key = f"V{V:g}"
+        S1, S2, S12 = realisation_means(res)
+        data[f"{key}_S1"], data[f"{key}_S2"], data[f"{key}_S12"] = S1, S2, S12
+        data[f"{key}_head_s1"] = res.batch_s1[:, :HEAD_REALS, :HEAD_BATCHES]
+        data[f"{key}_head_s2"] = res.batch_s2[:, :HEAD_REALS, :HEAD_BATCHES]
+        data[f"{key}_head_s12"] = res.batch_s12[:, :HEAD_REALS, :HEAD_BATCHES]
+        data[f"{key}_negative_points"] = np.array(res.negatives["points"])
+        data[f"{key}_negative_fraction"] = np.array(res.negatives["fraction"])
+        data[f"{key}_wall"], data[f"{key}_cpu"] = np.array(wall), np.array(cpu)
+    meta = dict(command=COMMAND, code_version=version, numpy=np.__version__,
+                scipy=scipy.__version__, python=platform.python_version(),
+                platform=platform.platform(), n_jobs=n_jobs, speed=v, xc=field.xc,
+                V=list(V_VALUES), common=COMMON, runs={f"{V:g}": RUNS[V] for V in V_VALUES},
+                head_reals=HEAD_REALS, head_batches=HEAD_BATCHES,
+                sigma1_z=fo[0] * 1.0, sigma1_u=fo[1] * 1.0,
+                setup=dict(Le=setup.Le, steps_per_element=setup.steps_per_element,
+                           x_behind=setup.x_behind, x_front=setup.x_front, omega_b=setup.omega_b))
+    data["meta"] = np.array(json.dumps(meta))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp.npz")
+    np.savez_compressed(tmp, **data)
+    tmp.replace(path)
+    return load(path)
+
+
+def load(path=DATA_FILE) -> dict:
+    """The stored arrays, with ``"meta"`` decoded (a dict)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"no stored Monte Carlo run at {path}; run '{COMMAND}'")
+    with np.load(path) as f:
+        data = {k: f[k] for k in f.files}
+    data["meta"] = json.loads(str(data["meta"]))
+    return data
+
+
+def summary(data=None, level: float = 0.95) -> dict:
+    """Per V (a float key): the excess intervals of every stage for z and u
+    (:func:`~trackvib.montecarlo.excess.excess_from_means`), the wall/CPU times, the
+    negative-stiffness counts and the recorded time per realisation."""
+    data = load() if data is None else data
+    meta = data["meta"]
+    out = {}
+    for V in meta["V"]:
+        key = f"V{V:g}"
+        ex = excess_from_means(data[f"{key}_S1"], data[f"{key}_S2"], data[f"{key}_S12"],
+                               meta["sigma1_z"], meta["sigma1_u"], level)
+        ex.update(wall=float(data[f"{key}_wall"]), cpu=float(data[f"{key}_cpu"]),
+                  negative_points=int(data[f"{key}_negative_points"]),
+                  negative_fraction=float(data[f"{key}_negative_fraction"]),
+                  duration=meta["runs"][f"{V:g}"]["duration"],
+                  realisations=int(data[f"{key}_S1"].shape[1]))
+        out[V] = ex
+    return out
