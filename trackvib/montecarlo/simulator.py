@@ -91,7 +91,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
              tol: float = 1e-15, dt=None, first_order=None,
              desc: str = "monte carlo", stream=None, n_groups: int = 1,
              n_jobs: int = 1, backend=None, cascade: bool = False) -> MCResult:
-    """Monte Carlo run: ``n_real`` independent realisations simulated together.
+    r"""Monte Carlo run: ``n_real`` independent realisations simulated together.
 
     Parameters
     ----------

@@ -79,7 +79,7 @@ def store(path=DATA_FILE, n_jobs: int = 2, cache=None, progress: bool = True) ->
                 platform=platform.platform(), n_jobs=n_jobs, speed=v, xc=field.xc,
                 V=list(V_VALUES), common=COMMON, runs={f"{V:g}": RUNS[V] for V in V_VALUES},
                 head_reals=HEAD_REALS, head_batches=HEAD_BATCHES,
-                sigma1_z=fo[0] * 1.0, sigma1_u=fo[1] * 1.0,
+                sigma1_z=float(fo[0]), sigma1_u=float(fo[1]),        # [m^3/N]
                 setup=dict(Le=setup.Le, steps_per_element=setup.steps_per_element,
                            x_behind=setup.x_behind, x_front=setup.x_front, omega_b=setup.omega_b))
     data["meta"] = np.array(json.dumps(meta))
@@ -108,11 +108,13 @@ def summary(data=None, level: float = 0.95) -> dict:
     negative-stiffness counts and the recorded time per realisation."""
     data = load() if data is None else data
     meta = data["meta"]
+    kbar = preset("verification").kbar
     out = {}
     for V in meta["V"]:
         key = f"V{V:g}"
+        sk = V * kbar                         # sigma_k [N/m^2]: sigma1 [m] = sigma1_bar sigma_k
         ex = excess_from_means(data[f"{key}_S1"], data[f"{key}_S2"], data[f"{key}_S12"],
-                               meta["sigma1_z"], meta["sigma1_u"], level)
+                               meta["sigma1_z"] * sk, meta["sigma1_u"] * sk, level)
         ex.update(wall=float(data[f"{key}_wall"]), cpu=float(data[f"{key}_cpu"]),
                   negative_points=int(data[f"{key}_negative_points"]),
                   negative_fraction=float(data[f"{key}_negative_fraction"]),
