@@ -11,6 +11,7 @@ import scipy
 import trackvib as tv
 from trackvib import montecarlo as mc
 from trackvib.cli import main
+from trackvib.montecarlo import excess as mcx
 from trackvib.montecarlo import stored
 from trackvib.montecarlo.excess import excess_from, excess_from_means
 from trackvib.params import ParameterError
@@ -36,7 +37,7 @@ def test_cascade_estimator_on_a_toy_with_known_variance():
     exact = np.sqrt(s ** 2 + 2 * c ** 2 + 6 * s * d + 15 * d ** 2) / s - 1
     S1, S2, S12 = _toy_means(64, 2000, s, c, d, seed=3)
     out = excess_from_means(S1, S2, S12, s, s)
-    hw = {k: out["z"][k].half_width for k in mc.excess.STAGES}
+    hw = {k: out["z"][k].half_width for k in mcx.STAGES}
     assert out["z"]["cascade"].lo < exact < out["z"]["cascade"].hi
     # each stage removes a term of the series: the intervals shrink stage by stage
     assert hw["cascade"] < 0.5 * hw["y1"] and hw["y1"] < hw["plain"]
@@ -159,3 +160,22 @@ def test_stored_head_realisations_recomputed(V):
         scale = np.abs(ref).max(axis=(1, 2), keepdims=True)
         assert np.abs(got - ref).max() <= 1e-9 * scale.max()
         assert np.all(np.abs(got - ref) <= 1e-9 * scale)
+
+
+@pytest.mark.slow                        # starts a two-worker cluster
+def test_excess_on_a_dask_cluster_equals_the_serial_run(tmp_path):
+    distributed = pytest.importorskip("distributed", reason="optional extra 'dask' not installed")
+    track, field = tv.preset("verification"), tv.preset_field("verification")
+    setup, _ = mc.design(track, 50.0, field.xc)
+    kw = dict(n_real=2, duration=0.5, burn_in=0.5, batch_time=0.25, group_size=1, setup=setup,
+              first_order=mc.first_order_sigma(track, 50.0, field.xc, setup), progress=False)
+    serial = mcx.excess(track, 50.0, field, 0.1, **kw)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None, host="127.0.0.1") as cluster, \
+            distributed.Client(cluster):
+        dist = mcx.excess(track, 50.0, field, 0.1, backend="dask", n_jobs=-1,
+                                cache=tmp_path / "c", **kw)
+    # the grouping is the same, so the results are identical (they never depend on n_jobs)
+    for w in "zu":
+        assert dist[w]["cascade"] == serial[w]["cascade"]
+    assert len(list((tmp_path / "c").iterdir())) == 2          # one checkpoint per group

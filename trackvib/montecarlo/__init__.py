@@ -18,6 +18,10 @@ Modules (one concept each)
                  re-batching, paired comparisons
 ``result``       :class:`MCResult`
 ``simulator``    :func:`simulate`: Newmark with fixed-point iterations, checkpointed chunks
+``excess``       :func:`~trackvib.montecarlo.excess.excess`: the excess sigma/sigma_1 - 1 with
+                 the control-variate cascade y1^2, 2 y1 y2 (intervals over realisations)
+``stored``       the stored run that checks the second-order theory (``python -m trackvib
+                 store montecarlo``, ``trackvib/data/montecarlo_excess.npz``)
 
 Boundaries
 ----------

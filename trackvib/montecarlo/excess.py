@@ -99,8 +99,8 @@ def excess_from_means(S1, S2, S12, sigma1_z, sigma1_u, level: float = 0.95) -> d
             if not var > 0:
                 raise ParameterError(f"{w}: estimated variance {var:.3g} <= 0 (too few realisations)")
             _, h = _ci(d - 2 * mu * m, level)
-            sq = lambda a: math.sqrt(max(a, 0.0)) / s1 - 1.0
-            out[w][stage] = CI(sq(var), sq(var - h), sq(var + h), level)
+            out[w][stage] = CI(*(math.sqrt(max(a, 0.0)) / s1 - 1.0 for a in (var, var - h, var + h)),
+                               level)
     return out
 
 

@@ -164,7 +164,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
             t["cascade"] = True
     run_kw = dict(cache=None if cache is None else str(cache), max_chunks=max_chunks,
                   stream=stream)
-    if n_groups == 1 or n_jobs == 1:
+    if n_groups == 1 or (n_jobs == 1 and backend is None):
         parts = []
         for g, task in enumerate(tasks):
             d = desc if n_groups == 1 else f"{desc} [group {g + 1}/{n_groups}]"
