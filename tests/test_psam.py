@@ -96,8 +96,13 @@ def test_sigma_small_V_and_convergence():
 
 
 def test_amplitude_conventions():
-    assert amplitude_for(0.3, "variance") == pytest.approx(0.3 * math.sqrt(2))
-    assert amplitude_for(0.3, "amplitude") == 0.3
+    """What the conventions mean, measured on the harmonic itself: with "variance" the
+    relative stiffness A cos(kappa x) has the variance V^2 of the random field (its mean
+    square over a period), with "amplitude" its peak is V."""
+    x = np.linspace(0.0, 2 * np.pi, 4096, endpoint=False)           # one period, exact mean
+    for V in (0.01, 0.3):
+        assert np.mean((amplitude_for(V, "variance") * np.cos(x)) ** 2) == pytest.approx(V ** 2, rel=1e-12)
+        assert np.max(amplitude_for(V, "amplitude") * np.cos(x)) == pytest.approx(V, rel=1e-12)
     with pytest.raises(tv.ParameterError, match="A = 1.13"):        # sqrt(2) * 0.8 = 1.131
         amplitude_for(0.8, "variance")
     with pytest.raises(tv.ParameterError, match="convention"):
