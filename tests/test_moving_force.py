@@ -96,3 +96,24 @@ def test_force_psam_sigma_beam_only():
     assert math.isfinite(r.err_u) and abs(r.err_u) < 5.0      # V = 0.1: a small correction
     su = sigma_bar(FORCE, [50.0], 5.0)[1][0]
     assert r.sigma_u == pytest.approx(su, rel=1e-3)           # placement quadrature vs spectra
+
+
+def test_soft_suspension_tends_to_the_force_second_order():
+    # the second-order coefficient of the beam (Volterra kernels through the same vehicle
+    # coupling): the soft-suspension values approach the force's like omega0
+    from trackvib.second_order import coefficients
+    n = ((2, 8), (2, 8))
+    cf = coefficients(FORCE, 50.0, 5.0, n)
+    assert cf.I1_z == 0.0 and math.isfinite(cf.c2_u)
+    err = [abs(coefficients(TRACK.replace(omega0=w0), 50.0, 5.0, n).c2_u / cf.c2_u - 1)
+           for w0 in (0.1, 0.01, 0.001)]
+    ratios = np.array(err[:-1]) / np.array(err[1:])
+    assert np.all((ratios > 8) & (ratios < 12)), err
+
+
+def test_cli_second_order_with_the_force(capsys):
+    # the vehicle's coefficients are undefined for the force (null in JSON), the beam's not
+    assert main(["sigma", "--v", "50", "--xc", "5", "--order", "2", "--vehicle", "force", "--json"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj["c2_z"] == [None] and obj["c2_z_psam"] == [None]
+    assert math.isfinite(obj["c2_u"][0])
