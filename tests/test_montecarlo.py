@@ -8,7 +8,7 @@ from scipy.signal import lfilter
 
 import trackvib as tv
 from trackvib import montecarlo as mc
-from trackvib.params import ParameterError
+from trackvib.params import NumericalError, ParameterError
 
 V50 = 50.0
 XC = 5.0
@@ -230,3 +230,24 @@ def test_groups_and_jobs_do_not_change_the_result(track, setup, first_order, tmp
     one = mc.simulate(track, V50, field, 0.1, setup, **dict(kw, n_groups=1))
     # the same fields: another grouping agrees to round-off
     assert np.allclose(one.batch_s2, a.batch_s2, rtol=1e-10, atol=0)
+
+
+# ------------------------------------------------------------------ numerical failures
+def test_fixed_point_not_converged_is_numerical(track, setup):
+    """One fixed-point iteration per step cannot reach tol = 1e-15 at V = 0.3: a
+    NumericalError naming the settings (dt, max_iter), not a ParameterError."""
+    with pytest.raises(NumericalError, match="did not converge in 1 iterations.*max_iter") as e:
+        mc.simulate(track, V50, tv.Field(xc=XC), 0.3, setup, n_real=1, duration=0.5,
+                    burn_in=0.0, batch_time=0.5, progress=False, first_order=(1.0, 1.0),
+                    max_iter=1)
+    assert not isinstance(e.value, ParameterError)
+
+
+def test_divergence_is_numerical(track, setup):
+    """A field that is not finite (here a deterministic stream of NaN) makes the state
+    non-finite: reported as a diverged integration with the settings to change."""
+    nan_field = lambda h, nb, R: _Harmonic(h, nb, R, 0.1, math.nan)
+    with pytest.raises(NumericalError, match="diverged.*negative='clip'"):
+        mc.simulate(track, V50, tv.Field(xc=XC), 0.1, setup, n_real=1, duration=0.5,
+                    burn_in=0.0, batch_time=0.5, progress=False, first_order=(1.0, 1.0),
+                    negative="allow", stream=nan_field)

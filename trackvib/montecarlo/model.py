@@ -22,7 +22,7 @@ from ..fem.assembly import BANDWIDTH, assemble, to_banded
 from ..fem.boundary import localised_boundary
 from ..fem.elements import linear_gram
 from ..fem.periodic import quasi_static
-from ..params import ParameterError, Track, check_positive
+from ..params import NumericalError, ParameterError, Track, check_positive
 from .setup import Setup
 
 __all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS", "MAX_DENSE_DOFS"]
@@ -57,7 +57,8 @@ class ParametricModel:
         ab = to_banded(A0, kl, ku, extra=kl)
         self.lu, self.piv, info = lapack.dgbtrf(ab, kl, ku)
         if info != 0:                                          # pragma: no cover
-            raise ParameterError(f"singular effective matrix (info {info})")
+            raise NumericalError(f"Monte Carlo: singular effective Newmark matrix (LAPACK info "
+                                 f"{info}); reduce dt (raise steps_per_element)")
         self.n = n
         nn = mesh.n_nodes
         self.beam = mesh.dofs(np.arange(nn)).reshape(-1)       # (2 nn,) node-major

@@ -48,7 +48,7 @@ from scipy.sparse.linalg import spsolve
 
 from ..fem.assembly import BANDWIDTH
 from ..field import OUStream, SeededInnovations
-from ..params import Field, ParameterError, Track, check_positive
+from ..params import Field, NumericalError, ParameterError, Track, check_positive
 from ..sweep import Progress, sweep, task_key, write_atomic
 from .first_order import first_order_sigma
 from .model import ParametricModel
@@ -321,9 +321,10 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         while d * q > tol * max(np.max(np.abs(Yn)), 1e-300):   # estimated error
             it += 1
             if it >= max_iter:
-                raise ParameterError(
+                raise NumericalError(
                     f"dt = {dt:.4g} s: the fixed-point iteration for the parametric term did "
-                    f"not converge in {max_iter} iterations (update {d:.3g}); reduce dt")
+                    f"not converge in {max_iter} iterations (update {d:.3g}); reduce dt (raise "
+                    f"steps_per_element) or raise max_iter")
             r = r0 - mdl.scatter(mdl.apply(B, mdl.gather(Yn)))
             Ynew, info = lapack.dgbtrs(lu, kl, ku, r.T, piv)
             Ynew = Ynew.T
@@ -341,8 +342,9 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         rec[2, :, k] = Y[R:, iz]
         rec[3, :, k] = Y[R:, iu]
     if not (np.all(np.isfinite(Y)) and np.all(np.isfinite(Yd))):
-        raise ParameterError(f"the time integration diverged (dt = {dt:.4g} s, V = {V:g}, "
-                             f"negative = {negative!r})")
+        raise NumericalError(f"the Monte Carlo time integration diverged (dt = {dt:.4g} s, V = {V:g}, "
+                             f"negative = {negative!r}); reduce dt (raise steps_per_element), or "
+                             f"clip the negative stiffness (negative='clip')")
     state.update(Y=Y, Yd=Yd, Ydd=Ydd, step=n0 + nsteps, iters=state["iters"] + iters, _rec=rec)
     if store_real:
         state["series"].append(rec[:, :store_real].copy())
