@@ -46,8 +46,10 @@ def _convolution_quad(t, v, w, x):
 
 @pytest.mark.parametrize("name,v,w,x", [
     ("verification", 50.0, 0.0, 0.0), ("verification", 50.0, 3.0, -1.3),
-    ("verification", 50.0, -40.0, 2.0), ("fig10", 20.0, 12.0, 0.0), ("fig9", 100.0, 7.0, -4.0),
-    ("fig9", 100.0, 7.0, 4.0)])
+    # ~1 s each (adaptive quadrature): the slow tier; the fast tier keeps one per support
+    pytest.param("verification", 50.0, -40.0, 2.0, marks=pytest.mark.slow),
+    ("fig10", 20.0, 12.0, 0.0), ("fig9", 100.0, 7.0, -4.0),
+    pytest.param("fig9", 100.0, 7.0, 4.0, marks=pytest.mark.slow)])
 def test_closed_form_equals_brute_force_convolution(name, v, w, x):
     """The closed-form H_USK equals quadrature of the convolution integral (rtol 1e-8)."""
     t = preset(name)
