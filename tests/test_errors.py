@@ -169,3 +169,5 @@ def test_singular_fe_system_is_numerical_not_a_silent_nan():
         sparse_solve(singular, np.array([1.0, 0.0]), "quasi-static FE system")
     regular = sp.csc_matrix(np.array([[2.0, 0.0], [0.0, 4.0]]))
     np.testing.assert_array_equal(sparse_solve(regular, np.array([2.0, 4.0]), "x"), [1.0, 1.0])
+    with pytest.raises(NumericalError, match="right-hand side of the x is not finite"):
+        sparse_solve(regular, np.array([np.nan, 1.0]), "x")

@@ -244,10 +244,16 @@ def test_fixed_point_not_converged_is_numerical(track, setup):
 
 
 def test_divergence_is_numerical(track, setup):
-    """A field that is not finite (here a deterministic stream of NaN) makes the state
-    non-finite: reported as a diverged integration with the settings to change."""
-    nan_field = lambda h, nb, R: _Harmonic(h, nb, R, 0.1, math.nan)
+    """A field that stops being finite after the start (a deterministic stream: zero in the
+    first window, NaN after it) makes the state non-finite: reported as a diverged
+    integration with the settings to change, not as a silent NaN."""
+    class NanLater(_Harmonic):
+        def window(self, lo, hi):
+            out = super().window(lo, hi)
+            self.amp = math.nan
+            return out
+    nan_field = lambda h, nb, R: NanLater(h, nb, R, 0.1, 0.0)
     with pytest.raises(NumericalError, match="diverged.*negative='clip'"):
-        mc.simulate(track, V50, tv.Field(xc=XC), 0.1, setup, n_real=1, duration=0.5,
-                    burn_in=0.0, batch_time=0.5, progress=False, first_order=(1.0, 1.0),
-                    negative="allow", stream=nan_field)
+        mc.simulate(track, V50, tv.Field(xc=XC), 0.1, setup, n_real=1, duration=1.0,
+                    burn_in=0.0, batch_time=0.5, chunk_batches=1, progress=False,
+                    first_order=(1.0, 1.0), negative="allow", stream=nan_field)

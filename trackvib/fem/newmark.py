@@ -35,7 +35,7 @@ from ..dispersion import roots
 from ..params import NumericalError, ParameterError, Track, check_amplitude, check_positive
 from .assembly import BANDWIDTH, FEModel, assemble, make_mesh, default_domain
 from .boundary import localised_boundary
-from .periodic import quasi_static
+from .periodic import quasi_static, sparse_solve
 
 __all__ = ["rules", "Rules", "StationarityError", "NewmarkResult", "integrate", "newmark_model",
            "COURANT", "ELEMENTS_PER_FLEXURAL_WAVELENGTH", "ELEMENTS_PER_STIFFNESS_WAVELENGTH",
@@ -191,11 +191,10 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         return lu, piv
 
     # initial state: quasi-static, at rest; acceleration from the equation of motion at t = 0
-    from scipy.sparse.linalg import spsolve
     x = abar.copy()
     xd = np.zeros(n)
     Kh0 = kA * G.real
-    xdd = spsolve(M.tocsc(), model.F - K @ x - Kh0 @ x)
+    xdd = sparse_solve(M.tocsc(), model.F - K @ x - Kh0 @ x, "mass matrix (initial acceleration)")
     iz, iu = mesh.iz, mesh.iu0
     zbar, ubar = abar[iz], abar[iu]
     hist_z, hist_u, rms_hist = [], [], []

@@ -48,6 +48,9 @@ def sparse_solve(A, b, what: str) -> np.ndarray:
     """``A^{-1} b`` by sparse LU, or :class:`~trackvib.params.NumericalError` naming ``what``
     when ``A`` is singular or the solution is not finite (scipy would only warn and return
     NaN)."""
+    if not np.all(np.isfinite(b)):
+        raise NumericalError(f"the right-hand side of the {what} is not finite: an earlier step "
+                             f"of the computation failed")
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:

@@ -44,9 +44,9 @@ from pathlib import Path
 
 import numpy as np
 from scipy.linalg import lapack
-from scipy.sparse.linalg import spsolve
 
 from ..fem.assembly import BANDWIDTH
+from ..fem.periodic import sparse_solve
 from ..field import OUStream, SeededInnovations
 from ..params import Field, NumericalError, ParameterError, Track, check_positive
 from ..sweep import Progress, sweep, task_key, write_atomic
@@ -293,7 +293,8 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
     if Ydd is None:                                              # consistent start (Y = 0)
         B = mdl.blocks(mdl.element_fields(kwin, 0))
         f = -mdl.scatter(mdl.apply(B, abar_e + 0.0 * mdl.gather(Y[:R])))
-        a = np.ascontiguousarray(spsolve(M.tocsc(), f.T).reshape(mdl.n, R).T)
+        a = np.ascontiguousarray(sparse_solve(M.tocsc(), f.T, "mass matrix (initial acceleration)")
+                                 .reshape(mdl.n, R).T)
         Ydd = np.concatenate([a, a])
     rec = np.empty((4, R, nsteps))
     iters = 0
