@@ -201,13 +201,27 @@ def measured_orders(study: dict, shear: bool = False) -> dict:
     return {k: (int(round(dx[k][-1])), int(round(study["dt_order"][k][-1]))) for k in QUANTITIES}
 
 
+def _git_commit() -> str:
+    """The commit of the source checkout ('+local changes' if the tree differs), or ''."""
+    import subprocess
+    root = Path(__file__).resolve().parents[1]
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True,
+                              text=True, timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "trackvib"], cwd=root,
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    return head + (" +local changes" if dirty and head else "")
+
+
 def _versions() -> dict:
     import numpy
     import scipy
     from .sweep import code_version
     return dict(python=platform.python_version(), numpy=numpy.__version__, scipy=scipy.__version__,
                 openseespy=_os.opensees_version(), trackvib_code_version=code_version(),
-                machine=platform.machine())
+                git_commit=_git_commit(), machine=platform.machine())
 
 
 def store(path=DATA_FILE, cases=None, progress=print) -> dict:
