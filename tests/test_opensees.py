@@ -42,7 +42,7 @@ def test_shear_damping_is_refused():
 @needs_data
 def test_stored_file_says_how_it_was_made():
     assert DATA["command"] == "python -m trackvib store opensees"
-    for key in ("openseespy", "numpy", "scipy", "trackvib_code_version"):
+    for key in ("openseespy", "numpy", "scipy", "trackvib_code_version", "git_commit"):
         assert DATA["versions"][key]
     assert len(DATA["cases"]) >= 10
 
