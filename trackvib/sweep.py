@@ -32,7 +32,7 @@ from tqdm import tqdm as _tqdm_text
 
 from .cache import code_version, task_key, touch
 
-__all__ = ["sweep", "code_version", "task_key", "Progress", "progress_enabled"]
+__all__ = ["sweep", "code_version", "task_key", "Progress", "progress_enabled", "write_atomic"]
 
 
 def _in_notebook() -> bool:
@@ -91,7 +91,9 @@ def _tqdm_class():
     return _tqdm_text
 
 
-def _write_atomic(path: Path, obj) -> None:
+def write_atomic(path: Path, obj) -> None:
+    """Pickle ``obj`` to ``path`` through a temporary file in the same directory and an
+    atomic rename, so a reader never sees a half-written file."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-")
     with os.fdopen(fd, "wb") as fh:
         pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
@@ -146,7 +148,7 @@ def sweep(func, tasks, *, cache=None, n_jobs: int = 1, backend: str | None = Non
     def finish(i, value):
         results[i] = value
         if paths is not None:
-            _write_atomic(paths[i], value)
+            write_atomic(paths[i], value)
         bar.update()
 
     if todo and n_jobs == 1 and backend is None:
