@@ -1,0 +1,68 @@
+r"""Numbers glued into the book's prose, at the digits that are reproducible.
+
+The chapters insert computed numbers into their text with myst-nb's ``glue``; nbval then
+compares the stored representation of every glued value when it re-executes a chapter. A
+float computed through BLAS/LAPACK (or an adaptive quadrature whose subdivision depends on
+them) agrees across CPU kernels and thread counts only to its round-off: stored in full
+(``repr``), it would make a chapter fail on a machine whose BLAS picks another kernel. So
+:func:`glue` stores a float rounded to ``digits`` significant digits (6 by default: every
+number the book prints shows at most that many), converts numpy scalars to Python numbers
+(myst-nb formats only those), and refuses a value that is not finite: a NaN or infinity in
+the prose is a failed computation, never a number to print.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+from myst_nb import glue as _myst_glue
+
+#: significant digits kept of a glued float (the book's formats show at most this many)
+DIGITS = 6
+
+
+def reproducible(value, digits: int = DIGITS):
+    """Return ``value`` as a plain Python number, a float rounded to ``digits`` significant digits.
+
+    Parameters
+    ----------
+    value : object
+        A number (Python or numpy scalar) is converted; anything else is returned unchanged.
+    digits : int
+        Significant digits kept of a float (>= 1).
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a float that is not finite, or ``digits`` < 1.
+    """
+    if digits < 1:
+        raise ValueError(f"digits must be >= 1, got {digits}")
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, numbers.Real):
+        x = float(value)
+        if not math.isfinite(x):
+            raise ValueError(f"a glued number must be finite, got {x!r}")
+        return float(f"{x:.{digits - 1}e}")
+    return value
+
+
+def glue(name: str, value, display: bool = True, digits: int = DIGITS) -> None:
+    """Glue ``value`` under ``name`` (myst-nb), numbers at ``digits`` significant digits.
+
+    Drop-in for :func:`myst_nb.glue`; figures, tables and strings pass through unchanged.
+
+    Raises
+    ------
+    ValueError
+        If a float ``value`` is not finite (the name is in the message).
+    """
+    try:
+        value = reproducible(value, digits)
+    except ValueError as err:
+        raise ValueError(f"glue {name!r}: {err}") from None
+    _myst_glue(name, value, display=display)
