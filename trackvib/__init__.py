@@ -36,6 +36,7 @@ Modules (one concept each)
 ``sweep``         parallel, cached, resumable parameter sweeps
 ``results``       expensive results shared by several chapters, cached (P-SAM tables, Monte Carlo)
 ``report``        the rows of the reproduction report
+``gluing``        numbers glued into the chapters' prose, at reproducible digits
 ``cli``           ``python -m trackvib ...``
 """
 from .params import (Beam, Field, Foundation, NumericalError, ParameterError, Track,
