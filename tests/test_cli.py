@@ -129,3 +129,21 @@ def test_help_is_complete(capsys):
     for opt in ("--preset", "--EI", "--kbar", "--G", "--m ", "--zeta", "--beta", "--m0", "--omega0",
                 "--zeta0", "--g", "--v", "--x", "--json"):
         assert opt in out, opt
+
+
+def test_choices_are_the_modules_constants():
+    """The parser spells the choices out (importing the solvers would slow every command's
+    start); they must stay the modules' own METHODS / FORMS / CONVENTIONS and defaults."""
+    from trackvib import frf, psam
+    from trackvib.cli import build_parser
+    sub = next(a for a in build_parser()._actions if a.dest == "command").choices
+
+    def opt(cmd, dest):
+        return next(a for a in sub[cmd]._actions if a.dest == dest)
+    for cmd in ("rms", "table"):
+        assert set(opt(cmd, "method").choices) == set(psam.METHODS)
+        assert set(opt(cmd, "form").choices) == set(psam.FORMS)
+        assert opt(cmd, "form").default == psam.DEFAULT_FORM
+    assert set(opt("table", "convention").choices) == set(psam.CONVENTIONS)
+    assert opt("table", "convention").default == psam.ADOPTED_CONVENTION
+    assert set(opt("sigma", "method").choices) == set(frf.METHODS)
