@@ -188,3 +188,41 @@ def test_stored_validity_map_recomputes():
     for c in (2.0, -3.0):
         V = v_max(c, 0.05)
         assert abs(abs(c) * V ** 2 / (1 + c * V ** 2) - 0.05) < 1e-12
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_tracks = st.builds(lambda name, e: preset(name).replace(EI=10.0 ** e),
+                    st.sampled_from(["fig9", "fig10", "verification"]), st.floats(5.0, 9.0))
+
+
+@settings(max_examples=25)
+@given(track=_tracks, frac=st.floats(0.05, 0.95), k1=st.floats(-3.0, 3.0), k2=st.floats(-3.0, 3.0))
+def test_kernels_property(track, frac, k1, k2):
+    """Over the parameter-study tracks and subcritical speeds: H1 is kbar times the FRFs,
+    H2 is symmetric and real-valued in the sense H2(-k) = H2(k)*, and the double-pole
+    kernel H2(k, -k) is the limit of its neighbours."""
+    v = frac * track.vcr
+    z1, u1 = H1(track, v, np.array([k1, k2]))
+    hz, hu = frf(track, v, np.array([k1, k2]) * v)
+    assert np.allclose(z1, track.kbar * hz, rtol=1e-9, atol=0)
+    assert np.allclose(u1, track.kbar * hu, rtol=1e-9, atol=0)
+    a = np.array(H2(track, v, k1, k2))
+    assert np.allclose(a, np.array(H2(track, v, k2, k1)), rtol=1e-9)
+    assert np.allclose(np.conj(a), np.array(H2(track, v, -k1, -k2)), rtol=1e-9)
+    if abs(k1) > 1e-3:
+        d = np.array(H2(track, v, k1, -k1))
+        near = np.array(H2(track, v, k1, -k1 + 1e-6 * abs(k1)))
+        assert np.all(np.isfinite(d)) and np.allclose(near, d, rtol=1e-4)
+
+
+def test_degenerate_threshold_is_not_a_parameter(monkeypatch):
+    """The double-pole threshold only decides which formula takes an exact coincidence:
+    results are the same with it 100 times larger or smaller."""
+    import trackvib.volterra as vol
+    base = coefficients(TRACK, 93.0, 5.0, ((4, 4), (4, 4))).as_dict()
+    for thr in (1e-7, 1e-11):
+        monkeypatch.setattr(vol, "DEGENERATE", thr)
+        other = coefficients(TRACK, 93.0, 5.0, ((4, 4), (4, 4))).as_dict()
+        for k in base:
+            assert abs(other[k] / base[k] - 1) < 1e-7, (thr, k)
