@@ -292,7 +292,7 @@ def second_order_rows(track=None, xc: float = 5.0, speeds=SECOND_ORDER_SPEEDS) -
     return rows
 
 
-def montecarlo_rows(runs: dict, psam_sigma: dict, sz_p: float, second_order: bool = False) -> list[dict]:
+def montecarlo_rows(runs: dict, psam_sigma: dict, sz_p: float, second_order: bool = True) -> list[dict]:
     """The P-SAM's weighted sum as an estimate of the total standard deviation (Section 2.2.2),
     against Monte Carlo simulation of the same model (v = 50 m/s), followed (``second_order``)
     by the rows of :func:`second_order_rows` for the five verification speeds."""
