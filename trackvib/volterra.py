@@ -38,7 +38,9 @@ a double pole) raises the degree by one; this happens exactly where a partial su
 :math:`\kappa_{k+1} + \dots + \kappa_n` vanishes (the frequency returns to an earlier one, the
 exponent to an earlier root), e.g. in the mean :math:`H_2(\kappa, -\kappa)` and in
 :math:`H_3(\kappa, \kappa', -\kappa')`.  Exponents within ``DEGENERATE`` (relative) of each
-other are treated as equal.  All arrays are batched over the leading axes.
+other are treated as equal; near such a coincidence (``NEAR``) the closed form would lose digits
+to cancellation, and the interval integral is taken by its power series in the small
+difference instead (:func:`_near_series`).  All arrays are batched over the leading axes.
 """
 from __future__ import annotations
 
@@ -57,6 +59,12 @@ __all__ = ["Waves", "quasistatic_waves", "convolve", "chain", "H1", "H2", "H3", 
 
 #: relative distance below which a load exponent and a Green's exponent count as equal
 DEGENERATE = 1e-9
+#: |a| below NEAR |Re lambda| (a = load exponent - Green's exponent, same side): the
+#: interval integral is taken by its series in a, SERIES_TERMS + 1 terms (error about
+#: (40 NEAR)^(SERIES_TERMS+1)/(SERIES_TERMS+1)! where the wave has decayed to 1e-16; the
+#: closed form loses about 1e-16/NEAR^(m+1) to cancellation just above)
+NEAR = 1e-4
+SERIES_TERMS = 4
 
 
 class Waves:
@@ -116,6 +124,18 @@ def _particular(c, ia, m):
     return out
 
 
+def _near_series(c, a, m, J):
+    r"""Coefficients of :math:`x^{m+j+1}`, j = 0..J, of
+    :math:`c\int_0^x \xi^m e^{a(\xi - x)}\,d\xi = c\sum_j (-a)^j\frac{m!}{(m+j+1)!}x^{m+j+1}`
+    (and minus the same for :math:`\int_x^0`), from
+    :math:`\int_0^1 s^m(s-1)^j\,ds = (-1)^j m!\,j!/(m+j+1)!`; j = 0 is the double pole."""
+    out, t = [], c * (math.factorial(m) / math.factorial(m + 1))
+    for j in range(J + 1):
+        out.append(t)
+        t = t * (-a) / (m + j + 2)
+    return out
+
+
 def green_waves(track: Track, v: float, omega):
     """Exponents and amplitudes ``(lam, U)`` of the Green's function at ``omega`` (shape S + (4,))."""
     omega = np.asarray(omega, float)
@@ -138,23 +158,30 @@ def convolve(track: Track, v: float, omega, q: Waves, green=None):
     lam = np.broadcast_to(lam, S + (4,))
     U = np.broadcast_to(U, S + (4,))
     omega = np.broadcast_to(omega, S)
-    cb = np.zeros(S + (Tb + 2, M + 2), complex)        # new exponents: p_j, lam_0, lam_1
-    cf = np.zeros(S + (Tf + 2, M + 2), complex)        # r_k, lam_2, lam_3
-    used = False
+    # same-side pairs with a = s_j - lam_n near 0 (double poles and their neighbourhood):
+    # e^{s x} int ξ^m e^{a(ξ - x)} dξ by its series in a (see _near_series)
+    near_b = [np.abs(p - lam[..., n, None]) < NEAR * np.abs(lam[..., n, None].real) for n in (0, 1)]
+    near_f = [np.abs(r - lam[..., n, None]) < NEAR * np.abs(lam[..., n, None].real) for n in (2, 3)]
+    exact = True                                       # only exact coincidences: j = 0 suffices
+    for n, mask in zip(range(4), near_b + near_f):
+        a = (p if n < 2 else r) - lam[..., n, None]
+        exact = exact and not np.any(mask & (np.abs(a) >= DEGENERATE * np.abs(lam[..., n, None])))
+    J = 0 if exact else SERIES_TERMS
+    cb = np.zeros(S + (Tb + 2, M + J + 2), complex)    # new exponents: p_j, lam_0, lam_1
+    cf = np.zeros(S + (Tf + 2, M + J + 2), complex)    # r_k, lam_2, lam_3
     for n in range(4):
         Un, ln = U[..., n, None], lam[..., n, None]
         front = n >= 2
         a_b, a_f = p - ln, r - ln                      # S + (T,)
-        scale = np.abs(ln)
-        deg_b = np.abs(a_b) < DEGENERATE * scale if not front else None
-        deg_f = np.abs(a_f) < DEGENERATE * scale if front else None
         if front:
             ib = 1.0 / a_b
-            anyf = bool(deg_f.any())
-            iff = 1.0 / np.where(deg_f, 1.0, a_f) if anyf else 1.0 / a_f
+            nf = near_f[n - 2]
+            anyf = bool(nf.any())
+            iff = 1.0 / np.where(nf, 1.0, a_f) if anyf else 1.0 / a_f
         else:
-            anyb = bool(deg_b.any())
-            ib = 1.0 / np.where(deg_b, 1.0, a_b) if anyb else 1.0 / a_b
+            nb = near_b[n]
+            anyb = bool(nb.any())
+            ib = 1.0 / np.where(nb, 1.0, a_b) if anyb else 1.0 / a_b
             iff = 1.0 / a_f
         for m in range(M + 1):
             cm, dm = Un * c[..., m], Un * d[..., m]
@@ -169,20 +196,20 @@ def convolve(track: Track, v: float, omega, q: Waves, green=None):
                 cf[..., Tf + n - 2, 0] += sgn_b.sum(-1)
                 # x > 0, loads in front on (0, x)                                  (term B')
                 if anyf:
-                    pf = [np.where(deg_f, 0.0, t) for t in pf]
-                    sgn_f = np.where(deg_f, 0.0, sgn_f)
-                    cf[..., :Tf, m + 1] += np.where(deg_f, dm / (m + 1), 0.0)
-                    used = True
+                    pf = [np.where(nf, 0.0, t) for t in pf]
+                    sgn_f = np.where(nf, 0.0, sgn_f)
+                    for j, t in enumerate(_near_series(dm, a_f, m, J)):
+                        cf[..., :Tf, m + j + 1] += np.where(nf, t, 0.0)
                 for k, t in enumerate(pf):
                     cf[..., :Tf, m - k] += t
                 cf[..., Tf + n - 2, 0] -= sgn_f.sum(-1)
             else:
                 # x < 0, loads behind on (x, 0)                                    (term B)
                 if anyb:
-                    pb = [np.where(deg_b, 0.0, t) for t in pb]
-                    sgn_b = np.where(deg_b, 0.0, sgn_b)
-                    cb[..., :Tb, m + 1] -= np.where(deg_b, cm / (m + 1), 0.0)
-                    used = True
+                    pb = [np.where(nb, 0.0, t) for t in pb]
+                    sgn_b = np.where(nb, 0.0, sgn_b)
+                    for j, t in enumerate(_near_series(cm, a_b, m, J)):
+                        cb[..., :Tb, m + j + 1] -= np.where(nb, t, 0.0)
                 for k, t in enumerate(pb):
                     cb[..., :Tb, m - k] -= t
                 cb[..., Tb + n, 0] += sgn_b.sum(-1)
@@ -191,8 +218,8 @@ def convolve(track: Track, v: float, omega, q: Waves, green=None):
                 # x > 0, loads in front on (x, inf): particular part at r_k        (term C')
                 for k, t in enumerate(pf):
                     cf[..., :Tf, m - k] -= t
-    if not used:
-        cb, cf = cb[..., :M + 1], cf[..., :M + 1]
+    top = max((i for i in range(cb.shape[-1]) if np.any(cb[..., i]) or np.any(cf[..., i])), default=0)
+    cb, cf = cb[..., :top + 1], cf[..., :top + 1]
     us = Waves(np.concatenate([p, lam[..., :2]], -1), cb, np.concatenate([r, lam[..., 2:]], -1), cf)
     # the vehicle, Eqs. (24)-(26), and its contact force m0 omega^2 Z on the beam, Eq. (28)
     m0, c0, k0 = track.vehicle.m0, track.c0, track.k0
