@@ -20,6 +20,7 @@ parts:
   - caption: Beyond the paper
     chapters:
       - file: book/periodic
+      - file: book/fixed_frame
       - file: book/montecarlo
       - file: book/second_order
   - caption: The reproduction report
