@@ -24,8 +24,21 @@ bibtex_bibfiles:
 sphinx:
   local_extensions:
     execution_policy: book/_ext
-  extra_extensions: [sphinx_exercise]
+    api_docstrings: book/_ext
+  # the API reference (book/api/) is generated from the package's numpydoc docstrings
+  extra_extensions: [sphinx_exercise, sphinx.ext.autodoc]
   config:
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    # parameter and return types as plain text (numpydoc types such as "array_like, shape (n,)"
+    # are prose, not cross-references); the signatures carry the annotations
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    # the package's own dependencies have no inventory offline (no intersphinx): their names stay text
+    nitpick_ignore_regex: [["py:.*", "(numpy|np|scipy|matplotlib|pandas|sympy|joblib|tqdm|openseespy)([.].*)?"]]
     numfig: true
     math_numfig: true
     # the book's own figure numbers, distinct from the paper's "Fig. n"

@@ -29,6 +29,16 @@ parts:
   - caption: Using the book
     chapters:
       - file: book/try_it_yourself
+  - caption: API reference
+    chapters:
+      - file: book/api/index
+      - file: book/api/model
+      - file: book/api/perturbation
+      - file: book/api/fem
+      - file: book/api/montecarlo
+      - file: book/api/beyond
+      - file: book/api/infrastructure
+      - file: book/api/plots
   - caption: Back matter
     chapters:
       - file: book/bibliography

@@ -14,6 +14,7 @@ Conventions, once for the whole package
 
 Modules (one concept each)
 --------------------------
+================  ============================================================
 ``params``        parameter objects, Eq. (45), validation
 ``presets``       the paper's cases; ``paper`` the paper's printed numbers (data only)
 ``dispersion``    the moving-frame operator P(K, omega) of Eq. (6) and its roots
@@ -37,6 +38,7 @@ Modules (one concept each)
 ``results``       expensive results shared by several chapters, cached (P-SAM tables, Monte Carlo)
 ``report``        the rows of the reproduction report
 ``cli``           ``python -m trackvib ...``
+================  ============================================================
 """
 from .params import (Beam, Field, Foundation, NumericalError, ParameterError, Track,
                      TrackvibError, Vehicle)

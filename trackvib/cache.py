@@ -12,7 +12,7 @@ checkpoint directory of :func:`trackvib.montecarlo.simulate`) sits under
 * the **digest** (:func:`task_key`) hashes the cached function's qualified name and its
   arguments, each keyed by its type *and* exact value (:func:`canonical`): ``"1.0"``,
   ``1.0``, ``1`` and ``True`` are four different keys, floats are keyed by
-  :meth:`float.hex` (every bit), arrays by dtype, shape and bytes.
+  ``float.hex`` (every bit), arrays by dtype, shape and bytes.
 
 Nothing is ever overwritten in place, so stale entries only cost disk space.
 :func:`prune` removes the entries of other code versions and, with ``days``, those not
@@ -90,7 +90,7 @@ def canonical(obj):
     """A JSON-able form of ``obj`` that keeps its type and exact value.
 
     ``1``, ``1.0``, ``"1.0"`` and ``True`` map to different forms; floats by
-    :meth:`float.hex`; numpy scalars and arrays by dtype (and shape and bytes); dataclasses
+    ``float.hex``; numpy scalars and arrays by dtype (and shape and bytes); dataclasses
     by qualified class name and fields; dict entries sorted by key.  Anything else raises
     ``TypeError`` (it cannot be keyed safely).
     """

@@ -354,6 +354,7 @@ def _run_store(args):
           [f"wrote {path}: {len(data['cases'])} cases in {data['total_wall']:.0f} s"])
 
 
+#: command name -> (function adding its options to the parser, function running it)
 COMMANDS = {
     "vcr": (_add_vcr, _run_vcr),
     "quasistatic": (_add_quasistatic, _run_quasistatic),

@@ -36,7 +36,7 @@ from .params import ParameterError, Track, check_finite_array, check_speed
 
 __all__ = ["operator_coefficients", "symbol", "roots", "free_wave_frequencies", "DecayError", "DECAY_TOL"]
 
-#: a root counts as decaying only if |Im K| > DECAY_TOL * |K| (relative to its size)
+#: a root counts as decaying only if ``|Im K| > DECAY_TOL * |K|`` (relative to its size)
 DECAY_TOL = 1e-9
 
 

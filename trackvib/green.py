@@ -53,7 +53,7 @@ def evaluate_waves(lam, U, x, deriv: int = 0) -> np.ndarray:
     continuity for deriv < 3).
 
     ``lam`` and ``U`` have shape S + (4,), ``x`` any shape X; the result has shape S + X.
-    Only decaying exponentials are evaluated, so no overflow occurs for large |x|.
+    Only decaying exponentials are evaluated, so no overflow occurs for large ``|x|``.
     """
     lam = np.asarray(lam, dtype=complex)
     U = np.asarray(U, dtype=complex)

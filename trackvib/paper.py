@@ -1,7 +1,7 @@
 """The paper's printed numbers: data to compare against, never used as results.
 
-Signs of the tables restored as in the reading guide (the transcript prints a minus
-sign as a leading ``2``).
+Signs of the tables restored where the text of the paper available to us prints a minus
+sign as a leading ``2``.
 """
 from __future__ import annotations
 

@@ -17,7 +17,7 @@ fig10-caption              1e7     1e6     5e6     Fig. 10 as in its caption
 =========================  ======  ======  ======  ==========================================
 
 Which of the two candidates the verification example of Section 3.1 really used
-(open question 1 of the reading guide) can only be decided against Tables 1-2, by the
+(the paper does not say) can only be decided against Tables 1-2, by the
 finite-element chapter.  Until then ``verification`` is ``verification-kbar1e6``, on
 this evidence: the caption of Fig. 10 prints ``kbar = 1e6 N/m^2, G = 5e6 N m/m``,
 which together with the printed EI = 1e7 is exactly candidate B and gives the stated

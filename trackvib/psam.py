@@ -67,7 +67,7 @@ ADOPTED_CONVENTION = "amplitude"
 #: paper's ``"paper"`` (Eq. 41 as printed: ~1e-3, as Le^2); see trackvib.fem.elements
 DEFAULT_FORM = "consistent"
 
-#: elements per shortest flexural length scale 2 pi/|K| for the periodic solver
+#: elements per shortest flexural length scale ``2 pi/|K|`` for the periodic solver
 #: (finer than the paper's 5; chosen when only the paper's form existed, whose convective
 #: term converges as Le^2 -- kept, so that form="paper" stays within about 0.1 %)
 PERIODIC_ELEMENTS_PER_WAVELENGTH = 20

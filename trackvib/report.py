@@ -18,7 +18,7 @@ __all__ = ["AGREE_PP", "PARTLY_PP", "verdict_pp", "vcr_rows", "table_rows", "cla
            "spectrum_rows", "quasistatic_rows", "fig8_rows", "fem_form_rows", "statement_rows", "montecarlo_rows",
            "second_order_rows", "second_order_verdict", "markdown"]
 
-#: a table cell agrees if |ours - paper| <= AGREE_PP %-points, partly if <= PARTLY_PP
+#: a table cell agrees if ``|ours - paper| <= AGREE_PP`` %-points, partly if <= PARTLY_PP
 AGREE_PP, PARTLY_PP = 1.0, 3.0
 
 

@@ -137,7 +137,7 @@ def coefficients(track: Track, v: float, xc: float, n=DEFAULT_N) -> SecondOrder:
     r"""The integrals :math:`I_1, I_2, I_3, P` and :math:`E[u_2]` for z and u(0) at speed ``v``
     (subcritical), correlation length ``xc``.  ``n = ((panels, nodes), (panels, nodes))``:
     the composite Gauss-Legendre rules in :math:`\theta` of the outer variable
-    :math:`\kappa` and the inner :math:`\kappa'` (:func:`panel_edges`)."""
+    :math:`\kappa` and the inner :math:`\kappa'` (``panel_edges``)."""
     _check(track, float(v), float(xc))
     try:
         (p1, m1), (p2, m2) = n

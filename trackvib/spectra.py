@@ -16,7 +16,7 @@ printed leading factor 2, see the spectra chapter).  :math:`\bar\sigma = \sigma/
 (Eq. 44) is independent of :math:`\sigma_k` [m^3/N].
 
 The frequency integral
----------------------
+----------------------
 The integrand is even in :math:`\omega` (:math:`H(-\omega) = H(\omega)^*`), so only
 :math:`\omega > 0` is evaluated.  It is flat below the smallest of the scales
 :math:`v/x_c`, :math:`\omega_0`, :math:`v|\bar K|` and decays fast above the largest, so the
@@ -42,7 +42,7 @@ from .quasistatic import quasistatic_amplitudes
 __all__ = ["S_ZZ", "S_UU", "frequency_rule", "frequency_range", "sigma_bar", "sigma_bar_quad", "supercritical",
            "RULE_DEFAULT", "response_from_field"]
 
-#: default quadrature options of :func:`sigma_bar` (see :func:`frequency_rule`, :func:`_adaptive`)
+#: default quadrature options of :func:`sigma_bar` (see :func:`frequency_rule`, ``_adaptive``)
 RULE_DEFAULT = dict(nodes=8, per_decade=1.0, below=1.0, above=1.5, tol=1e-9, max_iter=40)
 
 

@@ -277,11 +277,11 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
     square (:meth:`PeriodicResponse.mean_square_by_harmonic`) of both z and u(0); H is
     raised until that holds (error if ``Hmax`` is reached).  The truncation then changes the rms by a fraction of ``tol`` (about a
     quarter of the last harmonic's share in the cases tested; the default 1e-8 is 100
-    times below the 1e-6 the issue asks for; ``tests/test_fem_periodic.py`` checks the rms
+    times below a relative accuracy of 1e-6; ``tests/test_fem_periodic.py`` checks the rms
     against H + 4 to 1e-7).
 
     ``solver``: ``"banded"`` (default) -- the real form with the vehicle condensed, banded
-    LAPACK (:func:`_solve_banded`); ``"complex"`` -- the complex system for h = -H..H as
+    LAPACK (``_solve_banded``); ``"complex"`` -- the complex system for h = -H..H as
     written, sparse LU; ``"real"`` -- the real form with the vehicle DOF kept, sparse LU.
     The three are algebraically equivalent; the tests check they agree.
     """

@@ -8,6 +8,7 @@ Nothing is linearised, so every order of the parametric excitation is in the res
 
 Modules (one concept each)
 --------------------------
+===============  ============================================================
 ``setup``        :class:`Setup` (element length, field grid = time step, domain, boundary
                  frequency) and :func:`design`, the rule that chooses it
 ``model``        the discrete parametric model (matrices, banded LU, element products) and
@@ -18,6 +19,7 @@ Modules (one concept each)
                  re-batching, paired comparisons
 ``result``       :class:`MCResult`
 ``simulator``    :func:`simulate`: Newmark with fixed-point iterations, checkpointed chunks
+===============  ============================================================
 
 Boundaries
 ----------

@@ -27,7 +27,7 @@ from .setup import Setup
 
 __all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS", "MAX_DENSE_DOFS"]
 
-#: |k^| bound used for the contraction estimate, in units of sigma_k (a Gaussian field
+#: :math:`|\hat k|` bound used for the contraction estimate, in units of sigma_k (a Gaussian field
 #: exceeds 6 sigma with probability 2e-9 per point)
 K_BOUND_SIGMAS = 6.0
 #: largest model slowest_decay hands to the dense generalised eigensolver (2n x 2n pencil)
@@ -73,7 +73,7 @@ class ParametricModel:
         self.iz, self.iu = mesh.iz, mesh.iu0
 
     def contraction(self, sigma_k):
-        """Estimate of the fixed-point contraction |k^|max dt^2 / (4 m)."""
+        r"""Estimate of the fixed-point contraction :math:`|\hat k|_{max}\Delta t^2/(4m)`."""
         return K_BOUND_SIGMAS * sigma_k / (self.a0 * self.track.m + self.track.kbar)
 
     def element_fields(self, win, n):

@@ -26,7 +26,7 @@ __all__ = ["Setup", "design", "SPECTRAL_TAIL", "FLEXURAL_ELEMENTS", "STIFFNESS_E
 # first-order error of the discrete model) and by paired runs with Le halved / the domain doubled.
 #: fraction of the first-order variance allowed above omega_max
 SPECTRAL_TAIL = 1e-4
-#: elements per shortest flexural wavelength at |omega| <= 2 omega_max (cubic Hermite elements)
+#: elements per shortest flexural wavelength at ``|omega| <= 2 omega_max`` (cubic Hermite elements)
 FLEXURAL_ELEMENTS = 4
 #: elements per stiffness wavelength 2 pi v / omega_max (the field is linear in between)
 STIFFNESS_ELEMENTS = 5

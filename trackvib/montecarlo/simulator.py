@@ -15,7 +15,7 @@ Solving a step exactly
 With :math:`A_0 = \bar K + K_b + 4M/\Delta t^2 + 2C/\Delta t` (constant, one banded LU) each
 step solves :math:`(A_0 + \hat K_{n+1})y_{n+1} = r_n` by fixed-point iterations
 :math:`y^{(j+1)} = A_0^{-1}(r_n - \hat K_{n+1}y^{(j)})`, started from Newmark's predictor,
-until the estimated error is at round-off (1e-15 of max |y|).  The contraction factor is
+until the estimated error is at round-off (1e-15 of ``max |y|``).  The contraction factor is
 about :math:`|\hat k|\Delta t^2/4m \approx 10^{-3}` here (a bound is checked:
 :class:`~trackvib.params.ParameterError` naming dt if it is not small).  All realisations of
 a group go through one multi-right-hand-side banded solve per iteration; the element
@@ -58,6 +58,7 @@ from .statistics import batch_ci, batch_ci_cv, integrated_time
 
 __all__ = ["simulate", "NEGATIVE_POLICIES", "MAX_CONTRACTION"]
 
+#: what ``simulate`` does when the sampled stiffness turns negative somewhere (``negative=``)
 NEGATIVE_POLICIES = ("raise", "allow", "clip")
 #: largest allowed fixed-point contraction estimate 6 sigma_k / (4 m / dt^2 + kbar)
 MAX_CONTRACTION = 0.1
@@ -107,7 +108,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
         for testing resumption.
     store_real : number of realisations whose full time series are kept.
     max_iter, tol : fixed-point iterations per step; they stop when the estimated error
-        (last update times the observed contraction) is below ``tol`` times max |y|
+        (last update times the observed contraction) is below ``tol`` times ``max |y|``
         (round-off: 1e-15).
     dt : optional check only: must equal ``setup.dt(v)``.
     first_order : the exact first-order (sigma_z_bar, sigma_u_bar) of this discrete model
