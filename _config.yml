@@ -38,7 +38,7 @@ sphinx:
     autodoc_member_order: bysource
     autodoc_typehints: none
     # the package's own dependencies have no inventory offline (no intersphinx): their names stay text
-    nitpick_ignore_regex: [["py:.*", "(numpy|np|scipy|matplotlib|pandas|sympy|joblib|tqdm|openseespy)([.].*)?"]]
+    nitpick_ignore_regex: [["py:.*", "(numpy|np|scipy|matplotlib|pandas|sympy|joblib|tqdm|openseespy|myst_nb)([.].*)?"]]
     numfig: true
     math_numfig: true
     # the book's own figure numbers, distinct from the paper's "Fig. n"
