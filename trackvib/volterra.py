@@ -40,7 +40,7 @@ exponent to an earlier root), e.g. in the mean :math:`H_2(\kappa, -\kappa)` and 
 :math:`H_3(\kappa, \kappa', -\kappa')`.  Exponents within ``DEGENERATE`` (relative) of each
 other are treated as equal; near such a coincidence (``NEAR``) the closed form would lose digits
 to cancellation, and the interval integral is taken by its power series in the small
-difference instead (:func:`_near_series`).  All arrays are batched over the leading axes.
+difference instead (``_near_series``).  All arrays are batched over the leading axes.
 """
 from __future__ import annotations
 
@@ -59,7 +59,7 @@ __all__ = ["Waves", "quasistatic_waves", "convolve", "chain", "H1", "H2", "H3", 
 
 #: relative distance below which a load exponent and a Green's exponent count as equal
 DEGENERATE = 1e-9
-#: |a| below NEAR |Re lambda| (a = load exponent - Green's exponent, same side): the
+#: ``|a|`` below ``NEAR |Re lambda|`` (a = load exponent - Green's exponent, same side): the
 #: interval integral is taken by its series in a, SERIES_TERMS + 1 terms (error about
 #: (40 NEAR)^(SERIES_TERMS+1)/(SERIES_TERMS+1)! where the wave has decayed to 1e-16; the
 #: closed form loses about 1e-16/NEAR^(m+1) to cancellation just above)
