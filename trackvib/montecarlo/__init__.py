@@ -8,6 +8,7 @@ Nothing is linearised, so every order of the parametric excitation is in the res
 
 Modules (one concept each)
 --------------------------
+===============  ============================================================
 ``setup``        :class:`Setup` (element length, field grid = time step, domain, boundary
                  frequency) and :func:`design`, the rule that chooses it
 ``model``        the discrete parametric model (matrices, banded LU, element products) and
@@ -22,6 +23,7 @@ Modules (one concept each)
                  the control-variate cascade y1^2, 2 y1 y2 (intervals over realisations)
 ``stored``       the stored run that checks the second-order theory (``python -m trackvib
                  store montecarlo``, ``trackvib/data/montecarlo_excess.npz``)
+===============  ============================================================
 
 Boundaries
 ----------
