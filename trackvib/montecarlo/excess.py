@@ -3,7 +3,7 @@ by Monte Carlo with a cascade of control variates: :func:`excess`, :func:`excess
 
 Write the simulated deviation from the quasi-static state as the perturbation series of the
 same sample path, :math:`y = y_1 + y_2 + r_3` (:math:`y_n` of order :math:`V^n`; :math:`y_1`
-and :math:`y_2` are integrated on the same field by :func:`~trackvib.montecarlo.simulate`
+and :math:`y_2` are integrated on the same field by :func:`~trackvib.montecarlo.simulator.simulate`
 with ``cascade=True``).  Then
 
 .. math::
@@ -11,7 +11,7 @@ with ``cascade=True``).  Then
    y^2 = y_1^2 + 2y_1y_2 + \underbrace{(y^2 - y_1^2 - 2y_1y_2)}_{D = y_2^2 + 2y_1r_3 + \dots},
 
 and two of the three terms have means known exactly: :math:`E[y_1^2] = \bar\sigma_1^2\sigma_k^2`
-(:func:`~trackvib.montecarlo.first_order_sigma`, the discrete model's exact first-order
+(:func:`~trackvib.montecarlo.first_order.first_order_sigma`, the discrete model's exact first-order
 variance) and :math:`E[y_1y_2] = 0` (an odd moment of the Gaussian field, at every time, also
 during the transient).  Likewise :math:`E[y_1] = 0`.  Hence the estimator
 
@@ -115,8 +115,8 @@ def excess(track: Track, v: float, field: Field, V: float, *, n_real: int = 32,
     The ``n_real`` realisations run in groups of ``group_size`` through
     :func:`trackvib.sweep.sweep` (``n_jobs`` processes, or a Dask cluster with
     ``backend="dask"``); each group checkpoints every chunk in ``cache``, so an interrupted
-    run resumes.  ``setup`` defaults to :func:`~trackvib.montecarlo.design`.  Returns the
-    dict of :func:`excess_from` plus ``"result"`` (the :class:`MCResult`).
+    run resumes.  ``setup`` defaults to :func:`~trackvib.montecarlo.setup.design`.  Returns the
+    dict of :func:`excess_from` plus ``"result"`` (the :class:`~trackvib.montecarlo.result.MCResult`).
     """
     v = check_positive("v (speed)", v)
     V = check_positive("V (variation coefficient)", V)

@@ -33,6 +33,7 @@ __all__ = ["RUNS", "COMMON", "DATA_FILE", "HEAD_BATCHES", "HEAD_REALS", "V_VALUE
 DATA_FILE = Path(__file__).resolve().parents[1] / "data" / "montecarlo_excess.npz"
 #: speed [m/s] of the check (the Monte Carlo chapter's case, verification track and field)
 SPEED = 50.0
+#: the variation coefficients of the stored run
 V_VALUES = (0.1, 0.2, 0.3)
 #: settings shared by the three runs: 64 independent realisations in groups of 32, each with
 #: 4 s of burn-in (the transient from rest; see the Monte Carlo chapter's slowest decay),
@@ -41,9 +42,11 @@ COMMON = dict(n_real=64, burn_in=4.0, batch_time=2.0, seed=2011, negative="allow
 #: recorded time per realisation [s], chosen for a 95 % half-width of about 0.15 %-points at
 #: V = 0.1 (from a pilot run); longer where the higher orders fluctuate more
 RUNS = {0.1: dict(duration=40.0), 0.2: dict(duration=48.0), 0.3: dict(duration=128.0)}
-#: the stored head: realisations 0..HEAD_REALS-1, first HEAD_BATCHES recorded batches
+#: realisations 0..HEAD_REALS-1 of the stored head (re-simulated by a test)
 HEAD_REALS = 2
+#: recorded batches of the stored head
 HEAD_BATCHES = 2
+#: the command that writes :data:`DATA_FILE`
 COMMAND = "python -m trackvib store montecarlo"
 
 
