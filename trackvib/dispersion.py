@@ -56,7 +56,8 @@ def _asarrays(v, omega):
 
 
 def operator_coefficients(track: Track, v, omega=0.0) -> np.ndarray:
-    """Coefficients of :math:`P(K;\\omega,v)` in powers of K, highest first.
+    """Coefficients of :math:`P(K;\\omega,v)`, the harmonic symbol of the operator of Eq. (6), in powers
+    of K, highest first.
 
     Parameters
     ----------
@@ -96,7 +97,7 @@ def _horner(c, K):
 
 
 def roots(track: Track, v, omega=0.0) -> np.ndarray:
-    """The four roots :math:`K_n` of P, sorted by the side on which they decay.
+    """The four roots :math:`K_n` of P (those of Eqs. 21-22), sorted by the side on which they decay.
 
     Returns an array of shape ``broadcast(v, omega).shape + (4,)``: entries 0, 1 have
     Im K < 0 (present behind the vehicle, x~ < 0; the paper's n = 1, 2), entries 2, 3

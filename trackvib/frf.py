@@ -105,7 +105,8 @@ def _waves(track: Track, v, omega):
 
 
 def H_USK_exact(track: Track, v, omega, x=0.0) -> np.ndarray:
-    r"""Closed-form :math:`H_{USK}(\tilde x, \omega)` (no point-load discretisation).
+    r"""Closed-form :math:`H_{USK}(\tilde x, \omega)`: Eq. (27) in the limit of infinitely many
+    point loads (no point-load discretisation).
 
     With load waves :math:`c_m e^{p_m\xi}` and Green's waves :math:`U_n e^{\lambda_n(\tilde x-\xi)}`,
     :math:`\int_{-\infty}^{x_0} \ldots = \sum U_n c_m e^{\lambda_n(\tilde x-x_0)} e^{p_m x_0}/(p_m-\lambda_n)`
@@ -243,7 +244,8 @@ def H_USK_pointloads(track: Track, v, omega, x=0.0, dx=None, points_per_waveleng
 
 
 def H_USK(track: Track, v, omega, x=0.0, method="exact", **kw) -> np.ndarray:
-    """:math:`H_{USK}(\\tilde x,\\omega)` by ``method`` ("exact" or "pointloads")."""
+    """:math:`H_{USK}(\\tilde x,\\omega)` of Eq. (27) by ``method`` ("exact": its closed-form limit,
+    "pointloads": the point-load sum of Eqs. 14, 20 and 27)."""
     if method == "exact":
         if kw:
             raise ParameterError(f"method 'exact' takes no options, got {sorted(kw)}")

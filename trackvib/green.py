@@ -75,7 +75,8 @@ def green_exponents(track: Track, v, omega=0.0) -> np.ndarray:
 
 
 def green_function(track: Track, v, omega, x) -> np.ndarray:
-    """Displacement amplitude at ``x`` for the unit load :math:`e^{-i\\omega t}\\delta(\\tilde x)`.
+    """Displacement amplitude at ``x`` for the unit load :math:`e^{-i\\omega t}\\delta(\\tilde x)`
+    (Eqs. 21-22; at :math:`\\omega = 0` the amplitudes solve Eq. 11).
 
     Shape ``broadcast(v, omega).shape + x.shape``; complex.
     """

@@ -155,7 +155,7 @@ def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
 def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str = "periodic",
                     Le=None, dt=None, domain=None, mesh: str = "accurate",
                     form: str = DEFAULT_FORM, **kw) -> dict:
-    """rms of z - zbar and u(0) - ubar(0) [m] in the stationary state for
+    """One harmonic of the P-SAM (Section 2.2.2): rms of z - zbar and u(0) - ubar(0) [m] in the stationary state for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`, with the first-order values of the perturbation
     method for the same harmonic (:math:`|H|\\bar k A/\\sqrt2`).
 
@@ -250,7 +250,7 @@ def _placement(track, v, field, n, ngrid=3000):
 
 def sigma(track: Track, v: float, field: Field, V: float, convention: str = ADOPTED_CONVENTION,
           n: int = 8, method: str = "periodic", check: bool = True, **kw) -> SigmaResult:
-    """sigma_z/sigma_k and sigma_u/sigma_k of the FE model (P-SAM, 2n wavenumbers) and of
+    """sigma_z/sigma_k and sigma_u/sigma_k (Eq. 44) of the FE model (P-SAM of Section 2.2.2, 2n wavenumbers) and of
     the perturbation method, and their relative difference [%] (also with n wavenumbers).
     With ``check=False`` only n wavenumbers are used (``err_*_half`` are then NaN).
     For the moving force (``Vehicle(kind="force")``) the vehicle has no response:

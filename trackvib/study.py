@@ -29,8 +29,8 @@ __all__ = ["figure_data", "local_minima", "local_maxima", "statement_checks", "S
 
 
 def figure_data(name: str, EIs, xcs, v, spectrum="consistent"):
-    """``{EI: (sz, su)}`` with arrays of shape ``(len(v), len(xcs))`` [m^3/N], and the
-    critical velocities ``{EI: vcr}``."""
+    """The data of Fig. 9 or Fig. 10: ``{EI: (sz, su)}`` (Eq. 44) with arrays of shape
+    ``(len(v), len(xcs))`` [m^3/N], and the critical velocities ``{EI: vcr}``."""
     v = np.asarray(v, dtype=float)
     xcs = np.asarray(xcs, dtype=float)
     data, vcr = {}, {}

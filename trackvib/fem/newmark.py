@@ -65,7 +65,8 @@ class Rules:
 
 
 def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
-    """The paper's rules for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
+    """The paper's rules (Section 2.2.2: elements per flexural and stiffness wavelength, the
+    Courant number of Eq. 43) for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
     largest allowed one)."""
     if not (np.isfinite(kappa) and kappa > 0):
         raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
@@ -134,7 +135,8 @@ def _to_band(A: sp.spmatrix, n, kl, ku):
 def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-5,
               max_periods: int = 2000, min_periods: int = 3, keep_periods=None,
               require_stationary: bool = True, cache_bytes: float = 3e8) -> NewmarkResult:
-    """Integrate from the quasi-static state to stationarity for
+    """Integrate the FE equations of Eqs. (35)-(42) by Newmark (Section 2.2.2) from the quasi-static
+    state to stationarity for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`.
 
     ``dt`` (if given) is rounded down to a whole number of steps per period and checked
