@@ -7,7 +7,7 @@ accuracy).
 
 Both methods get exactly the same work: the book's setting (n = 10 wavenumbers per sigma
 integral plus the 2n = 20 convergence check, 25 cells = 750 single-harmonic solutions
-each), the same mesh (``psam.accurate_element_length``), the same weak form
+each), the same mesh (``fem.discretisation.accurate_element_length``), the same weak form
 (``psam.DEFAULT_FORM``), one process, cell by cell in alternation so machine noise hits
 both.  Newmark runs the paper's rules (Courant 0.5, 100 steps per vehicle period, a whole
 number of steps per period, stationarity to 1e-5) on a domain twice the quasi-static

@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 import trackvib as tv
-from trackvib.fem.assembly import default_domain
-from trackvib.fem.newmark import StationarityError, integrate, newmark_model, rules
+from trackvib.fem.discretisation import default_domain, rules
+from trackvib.fem.newmark import StationarityError, integrate, newmark_model
 from trackvib.fem.periodic import harmonic_balance
 
 TRACK = tv.preset("verification")

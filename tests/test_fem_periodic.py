@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 
 import trackvib as tv
-from trackvib.fem.assembly import assemble, default_domain, make_mesh
+from trackvib.fem.assembly import assemble, make_mesh
+from trackvib.fem.discretisation import accurate_element_length, default_domain
 from trackvib.fem.boundary import dynamic_stiffness, reflection_matrix
 from trackvib.fem.periodic import harmonic_balance, quasi_static, system_matrix
-from trackvib.psam import (accurate_element_length, first_order_mesh_error, periodic_model,
-                           single_harmonic)
+from trackvib.psam import first_order_mesh_error, periodic_model, single_harmonic
 
 TRACK = tv.preset("verification")
 

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 import trackvib as tv
-from trackvib.fem.assembly import assemble, default_domain, make_mesh
+from trackvib.fem.assembly import assemble, make_mesh
+from trackvib.fem.discretisation import default_domain
 from trackvib.fem.periodic import quasi_static
 
 CASES = [(p, v) for p in ("verification-kbar1e6", "verification-EI1e6")

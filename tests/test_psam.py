@@ -9,7 +9,7 @@ from scipy.integrate import quad
 
 import trackvib as tv
 from trackvib import cli
-from trackvib.fem.assembly import default_domain
+from trackvib.fem.discretisation import default_domain
 from trackvib.fem.periodic import harmonic_balance
 from trackvib.frf import frf
 from trackvib.psam import (amplitude_for, periodic_model, sigma, single_harmonic, spectrum_kk,

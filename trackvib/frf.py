@@ -55,9 +55,9 @@ import math
 import numpy as np
 
 from .fastroots import roots_fast
-from .green import evaluate_waves, green_exponents, point_load_amplitudes
+from .green import evaluate_waves, green_exponents, green_function, point_load_amplitudes
 from .params import ParameterError, Track, check_positive
-from .quasistatic import quasistatic_amplitudes
+from .quasistatic import quasistatic_amplitudes, u_bar
 
 __all__ = ["frf", "H_ZK", "H_UK", "H_USK", "H_USK_exact", "H_USK_pointloads", "H_FjK",
            "H_U0Z", "load_grid", "check_speed", "METHODS"]
@@ -226,7 +226,6 @@ def H_FjK(track: Track, v: float, omega, xj, dx) -> np.ndarray:
 
     Shape ``omega.shape + xj.shape``.
     """
-    from .quasistatic import u_bar
     v = float(check_speed(v))
     omega = _check_omega(omega)
     xj = np.asarray(xj, dtype=float)
@@ -287,7 +286,6 @@ def _zk(track: Track, omega, usk0, G0):
 
 def H_U0Z(track: Track, v, omega, x=0.0) -> np.ndarray:
     r"""Eq. (29): beam response per unit vehicle amplitude Z, :math:`m_0\omega^2 \tilde G(\tilde x,\omega)`."""
-    from .green import green_function
     v, omega, x = check_speed(v), _check_omega(omega), _check_x(x)
     G = green_function(track, v, omega, x)
     return track.vehicle.m0 * np.asarray(omega)[(Ellipsis,) + (None,) * x.ndim] ** 2 * G

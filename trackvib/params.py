@@ -255,7 +255,8 @@ class Track:
 
     @property
     def vcr(self) -> float:
-        """Critical velocity of Eq. (15) [m/s] (see :func:`trackvib.critical_velocity`)."""
-        from .quasistatic import critical_velocity
-        return critical_velocity(self)
+        r"""Eq. (15): the critical velocity
+        :math:`v_{cr} = \sqrt{\sqrt{4 EI \bar k / m^2} + G/m}` [m/s] (derived in
+        :func:`trackvib.critical_velocity`)."""
+        return math.sqrt(math.sqrt(4.0 * self.EI * self.kbar / self.m ** 2) + self.G / self.m)
 

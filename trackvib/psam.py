@@ -43,20 +43,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .field import S_KK
+from .frf import frf
+from .paper import TABLE_V, TABLE_VARIATION
 from .params import Field, ParameterError, Track, check_positive
-from .fem.assembly import assemble, make_mesh, default_domain
-from .fem.periodic import harmonic_balance
-from .fem import newmark as _nm
-from .fem.boundary import FORMS
+from .fem.assembly import assemble
+from .fem.discretisation import (MESHES, METHODS, PERIODIC_DOMAIN_TOL, element_length,
+                                 periodic_mesh, solver_domain)
+from .fem.periodic import first_order, harmonic_balance
+from .fem.newmark import integrate, newmark_model
 
-__all__ = ["accurate_element_length", "single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "sigma_grid", "SigmaResult",
-           "ADOPTED_CONVENTION", "DEFAULT_FORM", "FORMS",
+__all__ = ["single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "sigma_grid", "SigmaResult",
+           "ADOPTED_CONVENTION", "DEFAULT_FORM",
            "periodic_model", "first_order_mesh_error", "METHODS", "CONVENTIONS", "first_order_frf"]
 
-METHODS = ("periodic", "newmark")
-MESHES = ("accurate", "fine", "paper")
-#: mesh="fine": the accurate element length divided by this
-FINE_REFINEMENT = 4
 CONVENTIONS = ("variance", "amplitude")
 #: the convention that reproduces the paper's Tables 1-2 (book/which_parameters.ipynb)
 ADOPTED_CONVENTION = "amplitude"
@@ -66,40 +66,13 @@ ADOPTED_CONVENTION = "amplitude"
 #: paper's ``"paper"`` (Eq. 41 as printed: ~1e-3, as Le^2); see trackvib.fem.elements
 DEFAULT_FORM = "consistent"
 
-#: elements per shortest flexural length scale 2 pi/|K| for the periodic solver
-#: (finer than the paper's 5; chosen when only the paper's form existed, whose convective
-#: term converges as Le^2 -- kept, so that form="paper" stays within about 0.1 %)
-PERIODIC_ELEMENTS_PER_WAVELENGTH = 20
-#: and at most this fraction of the convective length EI/(v D) (for the same reason: the
-#: error of the paper's non-conforming term grows like (Le v D / EI)^2)
-CONVECTIVE_FRACTION = 0.06
-
-
-def accurate_element_length(track: Track, v: float, kappa: float) -> float:
-    """Element length of the P-SAM mesh: 20 per flexural length scale, 10 per stiffness
-    wavelength, and at most 0.06 EI/(v D).  First-order error at most about 0.002 % with the
-    consistent form (0.13 % with the paper's form, whose error falls only as Le^2; the
-    convective-length cap was chosen for that form)."""
-    r = _nm.rules(track, v, kappa)
-    Le = min(r.flexural_wavelength / PERIODIC_ELEMENTS_PER_WAVELENGTH,
-             r.stiffness_wavelength / _nm.ELEMENTS_PER_STIFFNESS_WAVELENGTH)
-    if track.D > 0:
-        Le = min(Le, CONVECTIVE_FRACTION * track.EI / (v * track.D))
-    return Le
-
-
 def first_order_frf(track: Track, v, omega):
-    """Closed-form first-order FRFs (H_ZK, H_UK(0)) from the perturbation module."""
-    try:
-        from .frf import frf
-    except ImportError:                                    # pragma: no cover
-        from .perturbation import frf
+    """Closed-form first-order FRFs (H_ZK, H_UK(0)), :func:`trackvib.frf.frf`."""
     return frf(track, v, omega, 0.0, method="exact")
 
 
 def spectrum_kk(kappa, field: Field):
     """Two-sided :math:`S_{KK}(\\kappa)` of Eq. (2) [(N/m^2)^2 / (rad/m)]."""
-    from .field import S_KK
     return S_KK(np.asarray(kappa, float), field.xc, field.sigma_k)
 
 
@@ -125,29 +98,21 @@ def _check(v, kappa, A):
                              f"foundation stiffness kbar(1 + A cos) non-positive), got {A!r}")
 
 
-def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, tol=1e-6,
-                   form: str = DEFAULT_FORM):
-    """Mesh for the periodic (harmonic-balance) solver: :func:`accurate_element_length`,
-    domain where ū exceeds ``tol`` of its peak; ``form`` of the convective term
+def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None,
+                   tol=PERIODIC_DOMAIN_TOL, form: str = DEFAULT_FORM):
+    """Mesh (:func:`~trackvib.fem.discretisation.periodic_mesh`) and assembly for the
+    periodic (harmonic-balance) solver; ``form`` of the convective term
     (:mod:`trackvib.fem.elements`)."""
-    r = _nm.rules(track, v, kappa)
-    if Le is None:
-        Le = accurate_element_length(track, v, kappa)
-    elif Le > r.Le_max * (1 + 1e-12):
-        raise ParameterError(
-            f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m")
-    xb, xf = default_domain(track, v, tol) if domain is None else domain
-    return assemble(track, v, make_mesh(Le, xb, xf), form)
+    return assemble(track, v, periodic_mesh(track, v, kappa, Le, domain, tol), form)
 
 
 def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
-                           form: str = DEFAULT_FORM, tol: float = 1e-6) -> float:
+                           form: str = DEFAULT_FORM, tol: float = PERIODIC_DOMAIN_TOL) -> float:
     """Discretisation error of the FE first-order response on a mesh of element length
     ``Le``: :math:`|H_{ZK}^{FE}(\\kappa v)/H_{ZK}(\\kappa v) - 1|` against the closed form
     (:func:`first_order_frf`), with the domain of :func:`periodic_model` (``tol``) and the
     weak form ``form``.  Used to measure the convergence orders of the two forms.  For the
     moving force (no vehicle response) the beam's :math:`H_{UK}(0, \\kappa v)` is compared."""
-    from .fem.periodic import first_order
     model = periodic_model(track, v, kappa, Le=Le, tol=tol, form=form)
     hz, hu = first_order_frf(track, v, kappa * v)
     if track.vehicle.is_force:               # no vehicle response: the beam's under the load
@@ -162,21 +127,20 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`, with the first-order values of the perturbation
     method for the same harmonic (:math:`|H|\\bar k A/\\sqrt2`).
 
-    Without ``Le``, ``mesh="accurate"`` uses :func:`accurate_element_length`,
-    ``mesh="fine"`` a quarter of it (the first-order error falls by 256 with the consistent
-    form, by 16 with the paper's: ``tests/test_fem_periodic.py``) and ``mesh="paper"`` the
-    largest element the paper's rules allow
-    (:func:`trackvib.fem.newmark.rules`).  ``form``: the weak form of the convective term,
-    :data:`DEFAULT_FORM` or the paper's ``"paper"``."""
+    Without ``Le`` the element length is
+    :func:`~trackvib.fem.discretisation.element_length` of ``mesh`` (``"accurate"``,
+    ``"fine"``, ``"paper"``) for both methods, and without ``domain``
+    :func:`~trackvib.fem.discretisation.solver_domain` of the method.  ``form``: the weak
+    form of the convective term, :data:`DEFAULT_FORM` or the paper's ``"paper"``."""
     _check(v, kappa, A)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
     if mesh not in MESHES:
         raise ParameterError(f"mesh must be one of {MESHES}, got {mesh!r}")
-    if Le is None and mesh == "fine":
-        Le = accurate_element_length(track, v, kappa) / FINE_REFINEMENT
-    if Le is None and mesh == "paper":
-        Le = _nm.rules(track, v, kappa).Le_max
+    if Le is None:
+        Le = element_length(track, v, kappa, mesh)
+    if domain is None:
+        domain = solver_domain(track, v, method)
     if method == "periodic":
         if dt is not None:
             raise ParameterError("dt applies to method 'newmark' only")
@@ -184,15 +148,8 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
         res = harmonic_balance(model, kappa, A, **kw)
         extra = {"H": res.H}
     else:
-        if domain is None:
-            xb, xf = default_domain(track, v)
-            domain = (2 * xb, 2 * xf)        # twice the quasi-static extent: see the FE chapter
-        if Le is None:
-            # the paper's 5 elements per flexural wavelength leave a first-order error of
-            # about 2 % at v = 100 m/s (FE chapter); use the periodic solver's finer mesh
-            Le = accurate_element_length(track, v, kappa)
-        model = _nm.newmark_model(track, v, kappa, Le, domain, form=form)
-        res = _nm.integrate(model, kappa, A, dt=dt, **kw)
+        model = newmark_model(track, v, kappa, Le, domain, form=form)
+        res = integrate(model, kappa, A, dt=dt, **kw)
         extra = {"periods": res.periods, "steps_per_period": res.steps_per_period,
                  "dt": res.dt, "stationary": res.stationary}
     hz, hu = first_order_frf(track, v, kappa * v)
@@ -287,7 +244,6 @@ def sigma_grid(track: Track, field: Field, vs=None, Vs=None, convention: str = A
     for speeds ``vs`` (rows, default the paper's) and variation coefficients ``Vs``
     (columns).  Returns ``(err_z, err_u, results)`` with ``results[i][j]`` the
     :class:`SigmaResult` of each cell."""
-    from .paper import TABLE_V, TABLE_VARIATION
     vs = TABLE_V if vs is None else list(vs)
     Vs = TABLE_VARIATION if Vs is None else list(Vs)
     res = []

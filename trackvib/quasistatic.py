@@ -14,7 +14,6 @@ under the vehicle deflects to :math:`\bar u(0) < 0`.
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
@@ -32,7 +31,7 @@ def critical_velocity(track: Track) -> float:
     and the quasi-static field stops being evanescent: the minimum over K of the phase
     speed :math:`c(K) = \sqrt{(EI K^2 + G + \bar k/K^2)/m}` of free waves.
     """
-    return math.sqrt(math.sqrt(4.0 * track.EI * track.kbar / track.m ** 2) + track.G / track.m)
+    return track.vcr                      # the formula lives with the parameters
 
 
 def _check_v(v):

@@ -10,8 +10,12 @@ from __future__ import annotations
 import numpy as np
 
 from . import paper
+from .fem.discretisation import accurate_element_length
+from .fem.periodic import harmonic_balance, quasi_static
 from .presets import preset
-from .quasistatic import critical_velocity
+from .psam import first_order_frf, first_order_mesh_error, periodic_model
+from .quasistatic import critical_velocity, u_bar
+from .study import STATEMENTS
 
 __all__ = ["AGREE_PP", "PARTLY_PP", "verdict_pp", "vcr_rows", "table_rows", "claim_rows",
            "spectrum_rows", "quasistatic_rows", "fig8_rows", "fem_form_rows", "statement_rows", "montecarlo_rows", "markdown"]
@@ -124,8 +128,6 @@ def claim_rows(ez, eu) -> list[dict]:
 
 def spectrum_rows(track, res) -> list[dict]:
     """Figs. 3-7: where in the wavenumber domain the FE result departs from first order."""
-    from .fem.periodic import harmonic_balance
-    from .psam import first_order_frf, periodic_model
     rows = []
     j02 = paper.TABLE_VARIATION.index(0.20)
     k_lo, k_hi, A = 0.05, 2.0, 0.40
@@ -181,9 +183,6 @@ def spectrum_rows(track, res) -> list[dict]:
 def quasistatic_rows(track) -> list[dict]:
     """Section 4: "the quasi-static displacement response is computed accurately in either
     method" -- FE quasi-static deflection under the vehicle against Eq. (9)."""
-    from .fem.periodic import quasi_static
-    from .psam import periodic_model
-    from .quasistatic import u_bar
     errs = []
     for v in paper.TABLE_V:
         model = periodic_model(track, v, 0.2)
@@ -198,8 +197,6 @@ def quasistatic_rows(track) -> list[dict]:
 def fig8_rows(track, v=50.0, kappa=0.2) -> list[dict]:
     """Fig. 8 (v = 50 m/s, kappa ~ 0.2 rad/m, V = 0.01 and 0.5): harmonic content and
     asymmetry of the stationary response, from the exact periodic solution."""
-    from .fem.periodic import harmonic_balance
-    from .psam import periodic_model
     model = periodic_model(track, v, kappa)
     out = {}
     for A in (0.01, 0.5):
@@ -224,7 +221,6 @@ def fig8_rows(track, v=50.0, kappa=0.2) -> list[dict]:
 def fem_form_rows(track, v=100.0, kappa=0.2) -> list[dict]:
     """Eq. (41) as printed: the order of convergence of the first-order FE response with
     the convective term v D N''' integrated element by element, and by parts."""
-    from .psam import accurate_element_length, first_order_mesh_error
     Le0 = accurate_element_length(track, v, kappa)
     out = {}
     for form in ("paper", "consistent"):
@@ -242,7 +238,6 @@ def fem_form_rows(track, v=100.0, kappa=0.2) -> list[dict]:
 
 def statement_rows(checks: dict) -> list[dict]:
     """The statements about Figs. 9-10 under both readings of Eq. (30)."""
-    from .study import STATEMENTS
     rows = []
     c, p = checks["consistent"], checks["as-printed"]
     for text, measure, show, verdict in STATEMENTS:

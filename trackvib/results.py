@@ -17,7 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .params import Field, Track
+from . import montecarlo as mc
+from .paper import TABLE_V, TABLE_VARIATION
+from .params import Field, ParameterError, Track
+from .presets import preset, preset_field
+from .psam import ADOPTED_CONVENTION, DEFAULT_FORM, sigma
 from .sweep import sweep
 
 __all__ = ["cache_dir", "table_cell", "table_grid", "montecarlo_verification", "MC_DURATION"]
@@ -38,7 +42,6 @@ def table_cell(track: Track, field: Field, v: float, V: float, convention: str, 
                method: str, check: bool = True, form: str | None = None):
     """One cell of Tables 1-2: :func:`trackvib.psam.sigma` (module-level, so it can be
     sent to worker processes and cached)."""
-    from .psam import DEFAULT_FORM, sigma
     return sigma(track, v, field, V, convention, n, method, check=check,
                  form=DEFAULT_FORM if form is None else form)
 
@@ -54,8 +57,6 @@ def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | N
     Returns ``(err_z, err_u, results)`` exactly as :func:`trackvib.psam.sigma_grid`, whose
     cells it computes in parallel and caches.
     """
-    from .paper import TABLE_V, TABLE_VARIATION
-    from .psam import ADOPTED_CONVENTION, DEFAULT_FORM
     convention = ADOPTED_CONVENTION if convention is None else convention
     form = DEFAULT_FORM if form is None else form
     vs = list(TABLE_V if vs is None else vs)
@@ -80,10 +81,7 @@ def montecarlo_verification(V: float, progress: bool = True, cache=True):
     4 s burn-in, 2 s batches, the Gaussian field kept where it dips below zero
     (``negative="allow"``, counted).  Chunks are checkpointed in the shared cache, so the
     second chapter that asks only reads them."""
-    from . import montecarlo as mc
-    from .presets import preset, preset_field
     if V not in MC_DURATION:
-        from .params import ParameterError
         raise ParameterError(f"V must be one of {sorted(MC_DURATION)} for the shared Monte Carlo run, got {V!r}")
     track, field = preset("verification"), preset_field("verification")
     v = 50.0

@@ -27,11 +27,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..params import ParameterError, Track, check_positive
-from ..quasistatic import quasistatic_exponents
 from .elements import element_matrices, exponential_gram, linear_gram
 
-__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "vehicle_row",
-           "VehicleRow", "BANDWIDTH", "to_banded"]
+__all__ = ["Mesh", "FEModel", "make_mesh", "assemble", "vehicle_row", "VehicleRow",
+           "BANDWIDTH", "to_banded"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
 BANDWIDTH = 5
@@ -111,18 +110,6 @@ def make_mesh(Le: float, x_behind: float, x_front: float) -> Mesh:
     if nb + nf > 2_000_000:
         raise ParameterError(f"mesh too large: {nb + nf} elements (Le = {Le:g} m)")
     return Mesh(Le, max(nb, 1), max(nf, 1))
-
-
-def default_domain(track: Track, v: float, tol: float = 1e-7):
-    """Lengths (behind, front) [m] beyond which the quasi-static deflection (and hence the
-    equivalent load of Eq. 14) has decayed below ``tol`` times its size at the vehicle:
-    :math:`\\ln(1/tol) / \\min \\operatorname{Re}|\\bar K_n|` on each side, plus one
-    decay length for the algebraic prefactors."""
-    lam = quasistatic_exponents(track, v)
-    rb = np.min(np.abs(lam[:2].real))
-    rf = np.min(np.abs(lam[2:].real))
-    n = math.log(1.0 / tol) + 1.0
-    return n / rb, n / rf
 
 
 @dataclass

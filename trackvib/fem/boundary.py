@@ -47,19 +47,12 @@ import numpy as np
 
 from ..dispersion import roots
 from ..params import ParameterError, Track
+from .elements import check_form
 
 __all__ = ["dynamic_stiffness", "localised_boundary", "localised_stiffness",
-           "reflection_matrix", "SIDES", "FORMS", "check_form"]
+           "reflection_matrix", "SIDES"]
 
 SIDES = ("behind", "front")
-#: weak forms of the convective term v D u^(3) (see :mod:`.elements`)
-FORMS = ("paper", "consistent")
-
-
-def check_form(form):
-    if form not in FORMS:
-        raise ParameterError(f"form must be one of {FORMS}, got {form!r}")
-    return form
 
 
 def _side(side):

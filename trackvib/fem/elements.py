@@ -51,7 +51,17 @@ import numpy as np
 from ..params import ParameterError, Track
 
 __all__ = ["shape_functions", "gauss", "element_matrices", "exponential_gram",
-           "linear_gram", "mass_gram"]
+           "linear_gram", "mass_gram", "FORMS", "check_form"]
+
+#: weak forms of the convective term v D u^(3): Eq. (41) as printed, or by parts (above)
+FORMS = ("paper", "consistent")
+
+
+def check_form(form):
+    """``form`` if it is one of :data:`FORMS`, else ParameterError."""
+    if form not in FORMS:
+        raise ParameterError(f"form must be one of {FORMS}, got {form!r}")
+    return form
 
 
 def gauss(n: int, L: float):
@@ -110,7 +120,6 @@ def element_matrices(track: Track, v: float, L: float, form: str = "paper"):
     Ce = gam * integ(N0, N0) - 2 * m * v * integ(N0, N1) - D * integ(N0, N2)
     Ke = (EI * integ(N2, N2) + kbar * integ(N0, N0) - gam * v * integ(N0, N1)
           + (m * v**2 - G) * integ(N0, N2))
-    from .boundary import check_form
     if check_form(form) == "paper":
         Ke = Ke + v * D * integ(N0, N3)
     else:

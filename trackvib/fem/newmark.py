@@ -5,17 +5,10 @@ r"""Newmark time integration of the parametric FE model, Section 2.2.2.
 moving frame), the narrow-band transparent boundaries of :mod:`.boundary` localised at
 :math:`\omega_e = \kappa v`, Newmark's constant average acceleration
 (:math:`\delta = 1/2`, :math:`\alpha = 1/4`) and the paper's discretisation rules
-(:func:`rules`):
-
-* five elements per flexural wavelength (shortest :math:`2\pi/|K_n|` at
-  :math:`\omega = 0` and :math:`\omega_e`) and ten per stiffness wavelength :math:`2\pi/\kappa`;
-* Courant number (Eq. 43) :math:`C = |c|\Delta t/L_e \le 0.5` for every wave component:
-  the stiffness pattern (:math:`c = v` in the moving frame) and the flexural waves at
-  :math:`\omega_e` (:math:`c = \omega_e/|K_n|`);
-* at least 100 steps per vehicle period :math:`2\pi/\omega_0` (not for a moving force);
-* a whole number :math:`N_{\Delta t}` of steps per excitation period, so the
-  :math:`N_{\Delta t}` effective matrices are factorised once (banded LU, LAPACK
-  ``gbtrf``) and reused from period to period.
+(:func:`~.discretisation.rules`, with the mesh, time step and whole number of steps per
+excitation period of :mod:`.discretisation`); the :math:`N_{\Delta t}` effective matrices
+of one period are factorised once (banded LU, LAPACK ``gbtrf``) and reused from period to
+period.
 
 The integration starts from the quasi-static state :math:`\bar a` (as in the paper) and
 runs period by period until the rms values of :math:`z - \bar z` and
@@ -28,79 +21,28 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 from scipy.linalg import lapack
+from scipy.sparse.linalg import spsolve
 
-from ..dispersion import roots
-from ..params import ParameterError, Track
-from .assembly import BANDWIDTH, FEModel, assemble, make_mesh, default_domain
+from ..params import ParameterError
+from .assembly import BANDWIDTH, FEModel, assemble, to_banded
 from .boundary import localised_boundary
+from .discretisation import newmark_mesh, newmark_steps
 from .periodic import quasi_static
 
-__all__ = ["rules", "Rules", "StationarityError", "NewmarkResult", "integrate", "newmark_model",
-           "COURANT", "ELEMENTS_PER_FLEXURAL_WAVELENGTH", "ELEMENTS_PER_STIFFNESS_WAVELENGTH",
-           "STEPS_PER_VEHICLE_PERIOD"]
-
-COURANT = 0.5
-ELEMENTS_PER_FLEXURAL_WAVELENGTH = 5
-ELEMENTS_PER_STIFFNESS_WAVELENGTH = 10
-STEPS_PER_VEHICLE_PERIOD = 100
+__all__ = ["StationarityError", "NewmarkResult", "integrate", "newmark_model"]
 
 
 class StationarityError(ParameterError):
     """The time integration did not reach a stationary state within ``max_periods``."""
 
 
-@dataclass(frozen=True)
-class Rules:
-    """Largest element length and time step the discretisation rules allow."""
-
-    Le_max: float
-    dt_max: float
-    flexural_wavelength: float
-    stiffness_wavelength: float
-    wave_speed: float          # largest |c| entering the Courant condition
-    period: float              # excitation period T = 2 pi / (kappa v)
-
-
-def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
-    """The paper's rules for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
-    largest allowed one)."""
-    if not (np.isfinite(kappa) and kappa > 0):
-        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
-    if not (np.isfinite(v) and v > 0):
-        raise ParameterError(f"v must be > 0 [m/s] for a parametric excitation, got {v!r}")
-    we = kappa * v
-    K0 = roots(track, v, 0.0)
-    Ke = roots(track, v, we)
-    lam_f = float(2 * np.pi / max(np.abs(K0).max(), np.abs(Ke).max()))
-    lam_k = 2 * np.pi / kappa
-    Le_max = min(lam_f / ELEMENTS_PER_FLEXURAL_WAVELENGTH, lam_k / ELEMENTS_PER_STIFFNESS_WAVELENGTH)
-    if Le is None:
-        Le = Le_max
-    c = max(v, float(we / np.abs(Ke).min()))
-    dt_max = COURANT * Le / c
-    if not track.vehicle.is_force:          # a moving force has no vehicle period
-        dt_max = min(dt_max, 2 * np.pi / track.vehicle.omega0 / STEPS_PER_VEHICLE_PERIOD)
-    return Rules(Le_max, dt_max, lam_f, lam_k, c, 2 * np.pi / we)
-
-
-def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None,
+def newmark_model(track, v: float, kappa: float, Le=None, domain=None,
                   form: str = "paper") -> FEModel:
-    """Mesh + assembly obeying :func:`rules` (``Le`` checked if given; ``domain`` =
-    (behind, front) lengths, default :func:`~.assembly.default_domain`)."""
-    r = rules(track, v, kappa)
-    if Le is None:
-        Le = r.Le_max
-    elif Le > r.Le_max * (1 + 1e-12):
-        raise ParameterError(
-            f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m "
-            f"(5 elements per flexural wavelength {r.flexural_wavelength:.4g} m, 10 per "
-            f"stiffness wavelength {r.stiffness_wavelength:.4g} m)")
-    xb, xf = default_domain(track, v) if domain is None else domain
-    Le = r.stiffness_wavelength / math.ceil(r.stiffness_wavelength / Le - 1e-9) \
-        if Le >= r.stiffness_wavelength / 64 else Le
-    return assemble(track, v, make_mesh(Le, xb, xf), form)
+    """Mesh (:func:`~.discretisation.newmark_mesh`: the rules, ``Le`` checked if given;
+    ``domain`` = (behind, front) lengths, default :func:`~.discretisation.default_domain`)
+    and assembly."""
+    return assemble(track, v, newmark_mesh(track, v, kappa, Le, domain), form)
 
 
 @dataclass
@@ -121,13 +63,6 @@ class NewmarkResult:
     steps: int
 
 
-def _to_band(A: sp.spmatrix, n, kl, ku):
-    A = A.tocoo()
-    ab = np.zeros((2 * kl + ku + 1, n), dtype=A.dtype)
-    ab[kl + ku + A.row - A.col, A.col] += A.data
-    return ab
-
-
 def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-5,
               max_periods: int = 2000, min_periods: int = 3, keep_periods=None,
               require_stationary: bool = True, cache_bytes: float = 3e8) -> NewmarkResult:
@@ -135,29 +70,14 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`.
 
     ``dt`` (if given) is rounded down to a whole number of steps per period and checked
-    against :func:`rules`; by default the largest allowed step.  ``keep_periods`` periods of
-    history (None: all) are returned for plotting.
+    against the rules (:func:`~.discretisation.newmark_steps`); by default the largest
+    allowed step.  ``keep_periods`` periods of history (None: all) are returned for plotting.
     """
     if not (np.isfinite(A) and 0 <= A < 1):
         raise ParameterError(f"amplitude A must satisfy 0 <= A < 1 (else the foundation "
                              f"stiffness kbar(1 + A cos) becomes non-positive), got {A!r}")
     track, v, mesh = model.track, model.v, model.mesh
-    r = rules(track, v, kappa, Le=mesh.Le)
-    if mesh.Le > r.Le_max * (1 + 1e-9):
-        raise ParameterError(f"mesh Le = {mesh.Le:g} m violates the discretisation rules "
-                             f"(at most {r.Le_max:.4g} m)")
-    if dt is None:
-        dt = r.dt_max
-    elif not (np.isfinite(dt) and dt > 0):
-        raise ParameterError(f"dt must be > 0 [s], got {dt!r}")
-    elif dt > r.dt_max * (1 + 1e-9):
-        raise ParameterError(
-            f"dt = {dt:g} s violates the discretisation rules: at most {r.dt_max:.4g} s "
-            f"(Courant number {COURANT} for wave speed {r.wave_speed:.4g} m/s with Le = "
-            f"{mesh.Le:.4g} m, and {STEPS_PER_VEHICLE_PERIOD} steps per vehicle period)")
-    T = r.period
-    N = max(math.ceil(T / dt - 1e-9), 4)
-    dt = T / N
+    dt, N, _ = newmark_steps(track, v, kappa, mesh.Le, dt)
     we = kappa * v
     n = model.ndof
     Kb, Cb, Mb = zip(*(localised_boundary(track, v, we, s, form=model.form)
@@ -170,9 +90,9 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     kA = track.kbar * A
     a0, a1 = 4.0 / dt ** 2, 2.0 / dt
     kl = ku = BANDWIDTH
-    base = _to_band(K + a0 * M + a1 * C, n, kl, ku)
-    gr = _to_band(G.real.tocsr(), n, kl, ku) * kA
-    gi = _to_band(G.imag.tocsr(), n, kl, ku) * kA
+    base = to_banded(K + a0 * M + a1 * C, kl, ku, extra=kl)
+    gr = to_banded(G.real, kl, ku, extra=kl) * kA
+    gi = to_banded(G.imag, kl, ku, extra=kl) * kA
     # K^(t) = kA Re[G e^{-i w t}] = kA (cos wt ReG + sin wt ImG)
     ph = we * dt * np.arange(N)
     cosw, sinw = np.cos(ph), np.sin(ph)
@@ -191,7 +111,6 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         return lu, piv
 
     # initial state: quasi-static, at rest; acceleration from the equation of motion at t = 0
-    from scipy.sparse.linalg import spsolve
     x = abar.copy()
     xd = np.zeros(n)
     Kh0 = kA * G.real

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..dispersion import roots
-from ..fem.assembly import default_domain, make_mesh
+from ..fem.assembly import make_mesh
+from ..fem.discretisation import QUASISTATIC_TOL, default_domain
 from ..frf import frf
 from ..params import ParameterError, Track, check_positive
 
@@ -116,7 +117,7 @@ def design(track: Track, v: float, xc: float, tail: float = SPECTRAL_TAIL,
       :math:`(\omega\Delta t)^2/12 \le 1\,\%` at :math:`\omega_{max}`) and the Courant number
       :math:`v\Delta t/L_e \le 0.5`: ``steps_per_element`` = the smallest admissible integer.
     * domain: where the quasi-static deflection, and with it the equivalent load of Eq. (14),
-      has decayed to 1e-7 of its peak (:func:`~trackvib.fem.assembly.default_domain`),
+      has decayed to 1e-7 of its peak (:func:`~trackvib.fem.discretisation.default_domain`),
       rounded up to 10 m.
     * ``omega_b``: the variance-weighted mean frequency of u(0) (first order).
 
@@ -145,7 +146,7 @@ def design(track: Track, v: float, xc: float, tail: float = SPECTRAL_TAIL,
     Le = 2.0 ** math.floor(math.log2(Le_max * ELEMENT_QUANTUM)) / ELEMENT_QUANTUM
     dt_max = omega_dt / omega_max
     ns = max(2, math.ceil(Le / (v * dt_max) - 1e-9))
-    xb0, xf0 = default_domain(track, v)
+    xb0, xf0 = default_domain(track, v, QUASISTATIC_TOL)
     xb, xf = (math.ceil(x / DOMAIN_QUANTUM) * DOMAIN_QUANTUM for x in (xb0, xf0))
     setup = Setup(Le, ns, xb, xf, omega_b)
     dt = setup.dt(v)

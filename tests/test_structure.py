@@ -1,0 +1,185 @@
+"""The package's structure: short modules, no import cycle, imports only downwards through
+the layers.
+
+The import graph is built from the source (AST), with every ``import`` statement wherever
+it stands -- inside functions too, so a function-level import cannot hide a cycle.
+"""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "trackvib"
+
+#: longest module [lines] (one concept per module; the brief's "< ~400 lines")
+MAX_LINES = 400
+
+#: the layer order: a module may import modules of its own layer or below, never above.
+#: The root package ``trackvib`` (its ``__init__``, a facade with ``__version__``) is outside
+#: the layers; it still takes part in the cycle check.
+LAYERS = [
+    ("foundations", ["params", "presets", "paper", "sweep"]),
+    ("closed-form model", ["dispersion", "fastroots", "green", "quasistatic", "derivation"]),
+    ("perturbation method", ["field", "frf", "spectra", "study"]),
+    ("finite elements", ["fem"]),
+    ("P-SAM and Monte Carlo", ["psam", "montecarlo"]),
+    ("shared results and report", ["results", "report", "plots"]),
+    ("command line", ["cli", "__main__"]),
+]
+
+
+def module_name(path: Path) -> str:
+    rel = path.relative_to(PACKAGE.parent).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def modules() -> dict[str, Path]:
+    return {module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def _resolve(mod: str, is_package: bool, node: ast.ImportFrom) -> str:
+    if node.level == 0:
+        return node.module or ""
+    base = mod.split(".") if is_package else mod.split(".")[:-1]
+    base = base[:len(base) - (node.level - 1)]
+    return ".".join(base + ([node.module] if node.module else []))
+
+
+def import_graph(mods: dict[str, Path] | None = None) -> dict[str, set[str]]:
+    """``{module: {trackvib modules it imports}}`` from every import statement."""
+    mods = modules() if mods is None else mods
+    graph = {}
+    for mod, path in mods.items():
+        is_package = path.name == "__init__.py"
+        out = set()
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                target = _resolve(mod, is_package, node)
+                # "from pkg import sub" imports the submodule pkg.sub
+                targets = [f"{target}.{a.name}" if f"{target}.{a.name}" in mods else target
+                           for a in node.names]
+            else:
+                continue
+            for t in targets:
+                while t and t not in mods:          # "import a.b.c" of a name: its module
+                    t = t.rpartition(".")[0]
+                if t and t != mod:
+                    out.add(t)
+        graph[mod] = out
+    return graph
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """One cycle of ``graph`` as a list of nodes (first == last), or None."""
+    state, stack = {}, []
+
+    def visit(n):
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(graph.get(n, ())):
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                c = visit(m)
+                if c:
+                    return c
+        state[n] = 2
+        stack.pop()
+        return None
+
+    for n in sorted(graph):
+        if n not in state:
+            c = visit(n)
+            if c:
+                return c
+    return None
+
+
+def layer_of(mod: str) -> int | None:
+    parts = mod.split(".")
+    if len(parts) < 2:
+        return None                                  # the root package
+    for i, (_, names) in enumerate(LAYERS):
+        if parts[1] in names:
+            return i
+    raise KeyError(mod)
+
+
+def layer_violations(graph: dict[str, set[str]]) -> list[str]:
+    bad = []
+    for mod, deps in graph.items():
+        lm = layer_of(mod)
+        if lm is None:
+            continue
+        for d in deps:
+            ld = layer_of(d)
+            if ld is not None and ld > lm:
+                bad.append(f"{mod} ({LAYERS[lm][0]}) imports {d} ({LAYERS[ld][0]})")
+    return sorted(bad)
+
+
+# ----------------------------------------------------------------------------- the checks
+def test_no_module_is_long():
+    long = {m: n for m, p in modules().items() if (n := len(p.read_text().splitlines())) > MAX_LINES}
+    assert not long, f"modules over {MAX_LINES} lines (split them by concept): {long}"
+
+
+def test_every_module_has_a_layer():
+    for mod in modules():
+        layer_of(mod)                                # KeyError names a module without a layer
+
+
+def test_no_import_cycle():
+    cycle = find_cycle(import_graph())
+    assert cycle is None, "import cycle: " + " -> ".join(cycle)
+
+
+def test_layer_order():
+    bad = layer_violations(import_graph())
+    assert not bad, "imports against the layer order:\n" + "\n".join(bad)
+
+
+# ------------------------------------------------- the checks can fail (synthetic inputs)
+def test_cycle_check_finds_a_cycle():
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": set()}) is None
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    # the real graph with one edge added back the way Track.vcr once went
+    g = import_graph()
+    g["trackvib.params"] = g["trackvib.params"] | {"trackvib.quasistatic"}
+    assert find_cycle(g) is not None
+
+
+def test_function_level_import_counts(tmp_path):
+    pkg = tmp_path / "trackvib"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "params.py").write_text("def vcr():\n    from .quasistatic import critical_velocity\n")
+    (pkg / "quasistatic.py").write_text("from .params import vcr\n")
+    mods = {f"trackvib.{p.stem}" if p.stem != "__init__" else "trackvib": p
+            for p in pkg.glob("*.py")}
+    g = import_graph(mods)
+    assert g["trackvib.params"] == {"trackvib.quasistatic"}
+    assert find_cycle(g) is not None
+    assert layer_violations(g) == [
+        "trackvib.params (foundations) imports trackvib.quasistatic (closed-form model)"]
+
+
+@pytest.mark.parametrize("src, expected", [
+    ("from .fem.assembly import assemble", {"trackvib.fem.assembly"}),
+    ("from . import montecarlo as mc", {"trackvib.montecarlo"}),
+    ("import trackvib.fem.newmark", {"trackvib.fem.newmark"}),
+    ("from .fem import newmark", {"trackvib.fem.newmark"}),
+])
+def test_graph_resolves_import_forms(tmp_path, src, expected):
+    mods = modules()
+    fake = tmp_path / "probe.py"
+    fake.write_text(src + "\n")
+    mods = dict(mods, **{"trackvib.probe": fake})
+    assert import_graph(mods)["trackvib.probe"] == expected

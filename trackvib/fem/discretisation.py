@@ -1,0 +1,223 @@
+r"""The discretisation policy of the FE solvers, in one place: element length, domain extent,
+time step (Section 2.2.2 and this reproduction's choices).
+
+Every FE solver asks this module: the Newmark model (:func:`~.newmark.newmark_model`,
+:func:`~.newmark.integrate`), the periodic P-SAM model (:func:`trackvib.psam.periodic_model`)
+and the Monte Carlo design (:func:`trackvib.montecarlo.design`, for the domain).
+
+The paper's rules (:func:`rules`):
+
+* five elements per flexural wavelength (shortest :math:`2\pi/|K_n|` at
+  :math:`\omega = 0` and :math:`\omega_e = \kappa v`) and ten per stiffness wavelength
+  :math:`2\pi/\kappa`;
+* Courant number (Eq. 43) :math:`C = |c|\Delta t/L_e \le 0.5` for every wave component:
+  the stiffness pattern (:math:`c = v` in the moving frame) and the flexural waves at
+  :math:`\omega_e` (:math:`c = \omega_e/|K_n|`);
+* at least 100 steps per vehicle period :math:`2\pi/\omega_0` (not for a moving force);
+* a whole number :math:`N_{\Delta t}` of steps per excitation period (:func:`newmark_steps`).
+
+The P-SAM's finer mesh (:func:`accurate_element_length`) and the domain, where the
+quasi-static deflection has decayed (:func:`default_domain`, :func:`solver_domain`).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..dispersion import roots
+from ..params import ParameterError, Track
+from ..quasistatic import quasistatic_exponents
+from .assembly import Mesh, make_mesh
+
+__all__ = ["Rules", "rules", "default_domain", "accurate_element_length",
+           "element_length", "solver_domain", "newmark_mesh", "periodic_mesh", "newmark_steps", "MESHES",
+           "METHODS", "COURANT", "ELEMENTS_PER_FLEXURAL_WAVELENGTH",
+           "ELEMENTS_PER_STIFFNESS_WAVELENGTH", "STEPS_PER_VEHICLE_PERIOD",
+           "PERIODIC_ELEMENTS_PER_WAVELENGTH", "CONVECTIVE_FRACTION", "FINE_REFINEMENT",
+           "QUASISTATIC_TOL", "PERIODIC_DOMAIN_TOL", "NEWMARK_DOMAIN_FACTOR",
+           "MAX_SNAP_ELEMENTS", "MIN_STEPS_PER_PERIOD"]
+
+#: the FE solvers of the P-SAM: harmonic balance (exact periodic state) and Newmark
+METHODS = ("periodic", "newmark")
+#: element-length choices of the P-SAM (:func:`element_length`)
+MESHES = ("accurate", "fine", "paper")
+
+# --- the paper's rules (Section 2.2.2)
+#: largest Courant number, Eq. (43)
+COURANT = 0.5
+ELEMENTS_PER_FLEXURAL_WAVELENGTH = 5
+ELEMENTS_PER_STIFFNESS_WAVELENGTH = 10
+STEPS_PER_VEHICLE_PERIOD = 100
+
+# --- this reproduction's choices
+#: elements per shortest flexural length scale 2 pi/|K| for the periodic solver
+#: (finer than the paper's 5; chosen when only the paper's form existed, whose convective
+#: term converges as Le^2 -- kept, so that form="paper" stays within about 0.1 %)
+PERIODIC_ELEMENTS_PER_WAVELENGTH = 20
+#: and at most this fraction of the convective length EI/(v D) (for the same reason: the
+#: error of the paper's non-conforming term grows like (Le v D / EI)^2)
+CONVECTIVE_FRACTION = 0.06
+#: mesh="fine": the accurate element length divided by this
+FINE_REFINEMENT = 4
+#: the domain ends where the quasi-static deflection has fallen to this fraction of its
+#: peak (Newmark, Monte Carlo) ...
+QUASISTATIC_TOL = 1e-7
+#: ... or to this one (periodic solver, whose boundaries are exact at every harmonic)
+PERIODIC_DOMAIN_TOL = 1e-6
+#: Newmark's domain is this many times the quasi-static extent (its localised boundaries
+#: reflect away from omega_e; see the FE chapter)
+NEWMARK_DOMAIN_FACTOR = 2
+#: Newmark meshes are shortened to a whole number of elements per stiffness wavelength
+#: when at most this many fit in it (a choice of this reproduction; beyond it Le is kept as
+#: given, the rounding would change it by less than 1/64)
+MAX_SNAP_ELEMENTS = 64
+#: fewest Newmark steps per excitation period
+MIN_STEPS_PER_PERIOD = 4
+
+
+@dataclass(frozen=True)
+class Rules:
+    """Largest element length and time step the discretisation rules allow."""
+
+    Le_max: float
+    dt_max: float
+    flexural_wavelength: float
+    stiffness_wavelength: float
+    wave_speed: float          # largest |c| entering the Courant condition
+    period: float              # excitation period T = 2 pi / (kappa v)
+
+
+def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
+    """The paper's rules for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
+    largest allowed one)."""
+    if not (np.isfinite(kappa) and kappa > 0):
+        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
+    if not (np.isfinite(v) and v > 0):
+        raise ParameterError(f"v must be > 0 [m/s] for a parametric excitation, got {v!r}")
+    we = kappa * v
+    K0 = roots(track, v, 0.0)
+    Ke = roots(track, v, we)
+    lam_f = float(2 * np.pi / max(np.abs(K0).max(), np.abs(Ke).max()))
+    lam_k = 2 * np.pi / kappa
+    Le_max = min(lam_f / ELEMENTS_PER_FLEXURAL_WAVELENGTH, lam_k / ELEMENTS_PER_STIFFNESS_WAVELENGTH)
+    if Le is None:
+        Le = Le_max
+    c = max(v, float(we / np.abs(Ke).min()))
+    dt_max = COURANT * Le / c
+    if not track.vehicle.is_force:          # a moving force has no vehicle period
+        dt_max = min(dt_max, 2 * np.pi / track.vehicle.omega0 / STEPS_PER_VEHICLE_PERIOD)
+    return Rules(Le_max, dt_max, lam_f, lam_k, c, 2 * np.pi / we)
+
+
+def default_domain(track: Track, v: float, tol: float = QUASISTATIC_TOL):
+    """Lengths (behind, front) [m] beyond which the quasi-static deflection (and hence the
+    equivalent load of Eq. 14) has decayed below ``tol`` times its size at the vehicle:
+    :math:`\\ln(1/tol) / \\min \\operatorname{Re}|\\bar K_n|` on each side, plus one
+    decay length for the algebraic prefactors."""
+    lam = quasistatic_exponents(track, v)
+    rb = np.min(np.abs(lam[:2].real))
+    rf = np.min(np.abs(lam[2:].real))
+    n = math.log(1.0 / tol) + 1.0
+    return n / rb, n / rf
+
+
+def solver_domain(track: Track, v: float, method: str = "periodic"):
+    """The P-SAM domain (behind, front) [m] of ``method``: :func:`default_domain` with
+    :data:`PERIODIC_DOMAIN_TOL` (periodic), or :data:`NEWMARK_DOMAIN_FACTOR` times it with
+    :data:`QUASISTATIC_TOL` (newmark)."""
+    if method not in METHODS:
+        raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+    if method == "periodic":
+        return default_domain(track, v, PERIODIC_DOMAIN_TOL)
+    xb, xf = default_domain(track, v, QUASISTATIC_TOL)
+    return NEWMARK_DOMAIN_FACTOR * xb, NEWMARK_DOMAIN_FACTOR * xf
+
+
+def accurate_element_length(track: Track, v: float, kappa: float) -> float:
+    """Element length of the P-SAM mesh: 20 per flexural length scale, 10 per stiffness
+    wavelength, and at most 0.06 EI/(v D).  First-order error at most about 0.002 % with the
+    consistent form (0.13 % with the paper's form, whose error falls only as Le^2; the
+    convective-length cap was chosen for that form)."""
+    r = rules(track, v, kappa)
+    Le = min(r.flexural_wavelength / PERIODIC_ELEMENTS_PER_WAVELENGTH,
+             r.stiffness_wavelength / ELEMENTS_PER_STIFFNESS_WAVELENGTH)
+    if track.D > 0:
+        Le = min(Le, CONVECTIVE_FRACTION * track.EI / (v * track.D))
+    return Le
+
+
+def element_length(track: Track, v: float, kappa: float, mesh: str = "accurate") -> float:
+    """The P-SAM's element length: ``mesh="accurate"`` :func:`accurate_element_length`,
+    ``"fine"`` a :data:`FINE_REFINEMENT`-th of it (the first-order error falls by 256 with
+    the consistent form, by 16 with the paper's: ``tests/test_fem_periodic.py``), ``"paper"``
+    the largest element the paper's rules allow (:func:`rules`)."""
+    if mesh not in MESHES:
+        raise ParameterError(f"mesh must be one of {MESHES}, got {mesh!r}")
+    if mesh == "paper":
+        return rules(track, v, kappa).Le_max
+    Le = accurate_element_length(track, v, kappa)
+    return Le / FINE_REFINEMENT if mesh == "fine" else Le
+
+
+def _check_Le(r: Rules, Le):
+    if Le > r.Le_max * (1 + 1e-12):
+        raise ParameterError(
+            f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m "
+            f"({ELEMENTS_PER_FLEXURAL_WAVELENGTH} elements per flexural wavelength "
+            f"{r.flexural_wavelength:.4g} m, {ELEMENTS_PER_STIFFNESS_WAVELENGTH} per stiffness "
+            f"wavelength {r.stiffness_wavelength:.4g} m)")
+
+
+def periodic_mesh(track: Track, v: float, kappa: float, Le=None, domain=None,
+                  tol: float = PERIODIC_DOMAIN_TOL) -> Mesh:
+    """Mesh of the periodic (harmonic-balance) solver: :func:`accurate_element_length`
+    (``Le`` checked against :func:`rules` if given), domain where ū exceeds ``tol`` of its
+    peak (or ``domain`` = (behind, front) [m])."""
+    r = rules(track, v, kappa)
+    if Le is None:
+        Le = accurate_element_length(track, v, kappa)
+    else:
+        _check_Le(r, Le)
+    xb, xf = default_domain(track, v, tol) if domain is None else domain
+    return make_mesh(Le, xb, xf)
+
+
+def newmark_mesh(track: Track, v: float, kappa: float, Le=None, domain=None) -> Mesh:
+    """Mesh of the Newmark solver obeying :func:`rules` (``Le`` checked if given; by default
+    the largest allowed), shortened to a whole number of elements per stiffness wavelength
+    (:data:`MAX_SNAP_ELEMENTS`); ``domain`` = (behind, front) [m], default
+    :func:`default_domain`."""
+    r = rules(track, v, kappa)
+    if Le is None:
+        Le = r.Le_max
+    else:
+        _check_Le(r, Le)
+    xb, xf = default_domain(track, v) if domain is None else domain
+    lam = r.stiffness_wavelength
+    if Le >= lam / MAX_SNAP_ELEMENTS:
+        Le = lam / math.ceil(lam / Le - 1e-9)
+    return make_mesh(Le, xb, xf)
+
+
+def newmark_steps(track: Track, v: float, kappa: float, Le: float, dt=None):
+    """Newmark's time step on a mesh of element length ``Le``: ``dt`` (if given; checked
+    against :func:`rules`) or the largest allowed one, rounded down to a whole number N of
+    steps per excitation period (at least :data:`MIN_STEPS_PER_PERIOD`).
+    Returns ``(dt, N, rules)``."""
+    r = rules(track, v, kappa, Le=Le)
+    if Le > r.Le_max * (1 + 1e-9):
+        raise ParameterError(f"mesh Le = {Le:g} m violates the discretisation rules "
+                             f"(at most {r.Le_max:.4g} m)")
+    if dt is None:
+        dt = r.dt_max
+    elif not (np.isfinite(dt) and dt > 0):
+        raise ParameterError(f"dt must be > 0 [s], got {dt!r}")
+    elif dt > r.dt_max * (1 + 1e-9):
+        raise ParameterError(
+            f"dt = {dt:g} s violates the discretisation rules: at most {r.dt_max:.4g} s "
+            f"(Courant number {COURANT} for wave speed {r.wave_speed:.4g} m/s with Le = "
+            f"{Le:.4g} m, and {STEPS_PER_VEHICLE_PERIOD} steps per vehicle period)")
+    N = max(math.ceil(r.period / dt - 1e-9), MIN_STEPS_PER_PERIOD)
+    return r.period / N, N, r
