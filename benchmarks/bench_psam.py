@@ -14,7 +14,8 @@ import numpy as np
 
 import trackvib as tv
 import trackvib.fem.periodic as periodic
-from trackvib.psam import ADOPTED_CONVENTION, sigma_grid, single_harmonic
+from trackvib.psam import ADOPTED_CONVENTION, single_harmonic
+from trackvib.results import table_grid
 
 
 def main():
@@ -39,7 +40,9 @@ def main():
     psam.harmonic_balance = counted
     vs = [25.0, 100.0] if args.quick else None
     t0 = time.perf_counter()
-    ez, eu, res = sigma_grid(track, field, vs=vs, convention=ADOPTED_CONVENTION, n=args.n)
+    # one process, no cache: the counted solver must see every solve
+    ez, eu, res = table_grid(track, field, vs=vs, convention=ADOPTED_CONVENTION, n=args.n,
+                             n_jobs=1, cache=False, progress=False)
     wall = time.perf_counter() - t0
     psam.harmonic_balance = orig
     conv = max(max(abs(c.err_z - c.err_z_half), abs(c.err_u - c.err_u_half))

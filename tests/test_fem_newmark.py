@@ -1,8 +1,10 @@
 """Newmark integration: stationarity, rules, agreement with the exact periodic state."""
 import numpy as np
 import pytest
+import scipy.sparse as sp
 
 import trackvib as tv
+from trackvib.fem.assembly import to_banded
 from trackvib.fem.discretisation import default_domain, rules
 from trackvib.fem.newmark import StationarityError, integrate, newmark_model
 from trackvib.fem.periodic import harmonic_balance
@@ -67,3 +69,25 @@ def test_rule_violations():
         integrate(model, 0.2, 1.0)
     with pytest.raises(tv.ParameterError, match="kappa"):
         rules(TRACK, 50.0, 0.0)
+
+
+def test_banded_storage_sums_duplicate_entries():
+    """The one sparse-to-banded converter (used by Newmark, the Monte Carlo model and its
+    first-order model) against the dense matrix, for a COO matrix with repeated (i, j)
+    entries -- what element-by-element assembly produces.  ``ab[idx] += data`` with fancy
+    indexing keeps only one of the repeats; this test fails for that implementation."""
+    rows = np.array([0, 0, 1, 1, 2, 2, 2, 3])
+    cols = np.array([0, 0, 1, 2, 2, 2, 1, 3])
+    vals = np.array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0])
+    A = sp.coo_matrix((vals, (rows, cols)), shape=(4, 4))      # (0,0) and (2,2) repeated
+    kl = ku = 1
+    for extra in (0, kl):
+        ab = to_banded(A, kl, ku, extra=extra)
+        dense = A.toarray()
+        for i in range(4):
+            for j in range(max(0, i - kl), min(4, i + ku + 1)):
+                assert ab[extra + ku + i - j, j] == dense[i, j]
+    # the same with the fancy-indexing update shows what it would have lost
+    lossy = np.zeros((2 * kl + ku + 1, 4))
+    lossy[kl + ku + rows - cols, cols] += vals
+    assert lossy[kl + ku, 0] != A.toarray()[0, 0]

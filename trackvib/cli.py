@@ -16,7 +16,11 @@ import json
 import math
 import sys
 
+from .fem.discretisation import METHODS as FE_METHODS
+from .fem.elements import FORMS
+from .frf import METHODS as FRF_METHODS
 from .params import VEHICLE_KINDS, ParameterError
+from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM
 from .presets import PRESETS, preset, preset_names
 
 __all__ = ["main", "build_parser", "track_from_args"]
@@ -141,14 +145,14 @@ def _add_rms(sub):
                    help="wavenumber of the stiffness harmonic [rad/m], > 0")
     p.add_argument("--amplitude", type=_float, required=True, metavar="A",
                    help="relative amplitude A of the harmonic, 0 < A < 1")
-    p.add_argument("--method", choices=("periodic", "newmark"), default="periodic",
+    p.add_argument("--method", choices=FE_METHODS, default=FE_METHODS[0],
                    help="periodic: exact stationary state by harmonic balance (default); "
                         "newmark: time integration to stationarity")
     p.add_argument("--dt", type=_float, metavar="DT",
                    help="time step [s] (newmark; default: the largest the rules allow)")
     p.add_argument("--Le", type=_float, metavar="LE",
                    help="element length [m] (default: from the discretisation rules)")
-    p.add_argument("--form", choices=("consistent", "paper"), default="consistent",
+    p.add_argument("--form", choices=FORMS, default=DEFAULT_FORM,
                    help="weak form of the FE convective term v D u''': consistent (by parts, "
                         "converges as Le^4; default) or paper (Eq. 41 as printed, Le^2)")
     return p
@@ -179,15 +183,15 @@ def _add_table(sub):
                                    "printed values.")
     add_track_options(p)
     p.add_argument("number", type=int, choices=(1, 2), help="which table")
-    p.add_argument("--method", choices=("periodic", "newmark"), default="periodic",
+    p.add_argument("--method", choices=FE_METHODS, default=FE_METHODS[0],
                    help="FE solver for each harmonic (default: periodic)")
-    p.add_argument("--convention", choices=("variance", "amplitude"), default="amplitude",
+    p.add_argument("--convention", choices=CONVENTIONS, default=ADOPTED_CONVENTION,
                    help="single-harmonic amplitude: V (the paper's reading, default) or "
                         "sqrt(2) V (variance = sigma_k^2)")
     p.add_argument("--n", type=int, default=10, metavar="N",
                    help="wavenumbers per sigma integral (2N used, N for the convergence check)")
     p.add_argument("--xc", type=_float, metavar="XC", help="correlation length [m] (default: preset's)")
-    p.add_argument("--form", choices=("consistent", "paper"), default="consistent",
+    p.add_argument("--form", choices=FORMS, default=DEFAULT_FORM,
                    help="weak form of the FE convective term v D u''': consistent (by parts, "
                         "converges as Le^4; default) or paper (Eq. 41 as printed, Le^2)")
     return p
@@ -234,7 +238,7 @@ def _add_sigma(sub):
                    help="vehicle speed(s) [m/s], > 0")
     p.add_argument("--xc", type=_float, required=True, metavar="XC",
                    help="correlation length of the stiffness field [m], > 0")
-    p.add_argument("--method", choices=("exact", "pointloads"), default="exact",
+    p.add_argument("--method", choices=FRF_METHODS, default=FRF_METHODS[0],
                    help="H_USK by the closed-form convolution (default) or the paper's point "
                         "loads, Eqs. (14), (20), (27)")
     return p

@@ -34,7 +34,8 @@ import numpy as np
 
 from .params import ParameterError, Track
 
-__all__ = ["operator_coefficients", "symbol", "roots", "free_wave_frequencies", "DecayError", "DECAY_TOL"]
+__all__ = ["operator_coefficients", "symbol", "roots", "free_wave_frequencies", "DecayError", "DECAY_TOL",
+           "scaled_monic", "polish_roots", "sort_roots"]
 
 #: a root counts as decaying only if |Im K| > DECAY_TOL * |K| (relative to its size)
 DECAY_TOL = 1e-9
@@ -101,6 +102,32 @@ def _horner(c, K):
     return (((c[:, :1] * K + c[:, 1:2]) * K + c[:, 2:3]) * K + c[:, 3:4]) * K + c[:, 4:5]
 
 
+def scaled_monic(track: Track, c):
+    """``(s, mon)``: the scale :math:`s = (\bar k/EI)^{1/4}` and the monic coefficients of P
+    in :math:`q = K/s` (rows of ``c`` from :func:`operator_coefficients`, shape (N, 5)),
+    which are of order one."""
+    s = (track.kbar / track.EI) ** 0.25
+    return s, c[:, 1:] / c[:, :1] / s ** np.arange(1, 5)
+
+
+def polish_roots(c, K):
+    """One Newton step on the unscaled polynomial (coefficient rows ``c``) from the root
+    estimates ``K`` (N, 4), kept only where it lowers :math:`|P|`."""
+    val = _horner(c, K)
+    der = (((4 * c[:, :1] * K + 3 * c[:, 1:2]) * K + 2 * c[:, 2:3]) * K + c[:, 3:4])
+    with np.errstate(all="ignore"):
+        Kn = K - val / der
+        better = np.isfinite(Kn) & (np.abs(_horner(c, Kn)) < np.abs(val))
+    return np.where(better, Kn, K)
+
+
+def sort_roots(K, behind):
+    """The roots ``K`` (N, 4) ordered: behind (``behind``, Im K < 0) first, each pair by
+    increasing Re K."""
+    order = np.lexsort((K.real, ~behind), axis=-1)
+    return np.take_along_axis(K, order, axis=-1)
+
+
 def roots(track: Track, v, omega=0.0) -> np.ndarray:
     """The four roots :math:`K_n` of P, sorted by the side on which they decay.
 
@@ -120,19 +147,12 @@ def roots(track: Track, v, omega=0.0) -> np.ndarray:
     c = c.reshape(-1, 5)
     # scale K = s * q with s = (kbar/EI)^(1/4) so that the monic polynomial in q has
     # coefficients of order one, then take eigenvalues of the companion matrices
-    s = (track.kbar / track.EI) ** 0.25
-    mon = c[:, 1:] / c[:, :1] / s ** np.arange(1, 5)
+    s, mon = scaled_monic(track, c)
     comp = np.zeros((c.shape[0], 4, 4), dtype=complex)
     comp[:, 0, :] = -mon
     comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
     K = s * np.linalg.eigvals(comp)
-    # one Newton step on the unscaled polynomial, kept only where it lowers |P|
-    val = _horner(c, K)
-    der = (((4 * c[:, :1] * K + 3 * c[:, 1:2]) * K + 2 * c[:, 2:3]) * K + c[:, 3:4])
-    with np.errstate(all="ignore"):
-        Kn = K - val / der
-        better = np.isfinite(Kn) & (np.abs(_horner(c, Kn)) < np.abs(val))
-    K = np.where(better, Kn, K)
+    K = polish_roots(c, K)
     scale = np.maximum(np.abs(K), 1e-300)
     weak = np.abs(K.imag) <= DECAY_TOL * scale
     behind = K.imag < 0
@@ -146,10 +166,7 @@ def roots(track: Track, v, omega=0.0) -> np.ndarray:
             f"v = {vv:g} m/s, omega = {ww:g} rad/s: the roots do not split into two decaying "
             f"behind and two in front (roots {np.round(K[i], 6)}); without damping this happens "
             f"at and above the critical velocity v_cr; give zeta > 0 (or beta > 0 with G > 0)")
-    # order: behind (Im K < 0) first, each pair by increasing Re K
-    order = np.lexsort((K.real, ~behind), axis=-1)
-    out = np.take_along_axis(K, order, axis=-1)
-    return out.reshape(shape + (4,))
+    return sort_roots(K, behind).reshape(shape + (4,))
 
 
 def free_wave_frequencies(track: Track, K, v) -> np.ndarray:

@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .dispersion import DECAY_TOL, operator_coefficients, roots as roots_eig
+from .dispersion import (DECAY_TOL, operator_coefficients, polish_roots, roots as roots_eig,
+                         scaled_monic, sort_roots)
 from .params import Track
 
 __all__ = ["roots_fast"]
@@ -71,18 +72,9 @@ def roots_fast(track: Track, v, omega=0.0) -> np.ndarray:
     c = operator_coefficients(track, v, omega)
     shape = c.shape[:-1]
     c = c.reshape(-1, 5)
-    s = (track.kbar / track.EI) ** 0.25
-    mon = c[:, 1:] / c[:, :1] / s ** np.arange(1, 5)
+    s, mon = scaled_monic(track, c)
     q, ok = _ferrari(mon)
-    K = s * q
-    # one Newton step on the unscaled polynomial, kept only where it lowers |P| (as roots())
-    val = (((c[:, :1] * K + c[:, 1:2]) * K + c[:, 2:3]) * K + c[:, 3:4]) * K + c[:, 4:5]
-    der = (((4 * c[:, :1] * K + 3 * c[:, 1:2]) * K + 2 * c[:, 2:3]) * K + c[:, 3:4])
-    with np.errstate(all="ignore"):
-        Kn = K - val / der
-        valn = (((c[:, :1] * Kn + c[:, 1:2]) * Kn + c[:, 2:3]) * Kn + c[:, 3:4]) * Kn + c[:, 4:5]
-        better = np.isfinite(Kn) & (np.abs(valn) < np.abs(val))
-    K = np.where(better, Kn, K)
+    K = polish_roots(c, s * q)          # the same Newton step as roots()
     scale = np.maximum(np.abs(K), 1e-300)
     weak = np.abs(K.imag) <= DECAY_TOL * scale
     behind = K.imag < 0
@@ -91,8 +83,7 @@ def roots_fast(track: Track, v, omega=0.0) -> np.ndarray:
                   axis=(1, 2))
     bad = (~ok) | weak.any(1) | (behind.sum(1) != 2) | ~np.all(np.isfinite(K), 1) \
         | (dmin <= 1e-7 * scale.max(1))
-    order = np.lexsort((K.real, ~behind), axis=-1)
-    out = np.take_along_axis(K, order, axis=-1)
+    out = sort_roots(K, behind)
     if bad.any():
         vb, wb = np.broadcast_arrays(np.asarray(v, float), np.asarray(omega, float))
         idx = np.flatnonzero(bad)

@@ -45,7 +45,6 @@ import numpy as np
 
 from .field import S_KK
 from .frf import frf
-from .paper import TABLE_V, TABLE_VARIATION
 from .params import Field, ParameterError, Track, check_positive
 from .fem.assembly import assemble
 from .fem.discretisation import (MESHES, METHODS, PERIODIC_DOMAIN_TOL, element_length,
@@ -53,10 +52,14 @@ from .fem.discretisation import (MESHES, METHODS, PERIODIC_DOMAIN_TOL, element_l
 from .fem.periodic import first_order, harmonic_balance
 from .fem.newmark import integrate, newmark_model
 
-__all__ = ["single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "sigma_grid", "SigmaResult",
+__all__ = ["single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "SigmaResult",
            "ADOPTED_CONVENTION", "DEFAULT_FORM",
-           "periodic_model", "first_order_mesh_error", "METHODS", "CONVENTIONS", "first_order_frf"]
+           "periodic_model", "first_order_mesh_error", "CONVENTIONS", "first_order_frf"]
 
+#: midpoint-rule points in s = arctan(xc kappa) for the placement's distribution function:
+#: for the verification track at 25-100 m/s they give sigma_bar to 2e-14 of
+#: :func:`trackvib.spectra.sigma_bar` and wavenumbers within 1e-6 of a 30000-point grid
+PLACEMENT_POINTS = 3000
 CONVENTIONS = ("variance", "amplitude")
 #: the convention that reproduces the paper's Tables 1-2 (book/which_parameters.ipynb)
 ADOPTED_CONVENTION = "amplitude"
@@ -181,7 +184,7 @@ class SigmaResult:
     Ru: np.ndarray
 
 
-def _placement(track, v, field, n, ngrid=3000):
+def _placement(track, v, field, n, ngrid=PLACEMENT_POINTS):
     s = (np.arange(ngrid) + 0.5) * (0.5 * math.pi / ngrid)
     kap = np.tan(s) / field.xc
     hz, hu = first_order_frf(track, v, kap * v)
@@ -236,24 +239,3 @@ def sigma(track: Track, v: float, field: Field, V: float, convention: str = ADOP
         errs.insert(0, (math.nan, math.nan))
     return SigmaResult(v, V, A, sz, su, sz * gz if sz > 0 else 0.0, su * gu, errs[1][0], errs[1][1],
                        errs[0][0], errs[0][1], kn, Rz, Ru)
-
-
-def sigma_grid(track: Track, field: Field, vs=None, Vs=None, convention: str = ADOPTED_CONVENTION,
-               n: int = 8, method: str = "periodic", progress=None, **kw):
-    """Relative errors [%] of sigma_z (Table 1) and sigma_u (Table 2), FE vs perturbation,
-    for speeds ``vs`` (rows, default the paper's) and variation coefficients ``Vs``
-    (columns).  Returns ``(err_z, err_u, results)`` with ``results[i][j]`` the
-    :class:`SigmaResult` of each cell."""
-    vs = TABLE_V if vs is None else list(vs)
-    Vs = TABLE_VARIATION if Vs is None else list(Vs)
-    res = []
-    for v in vs:
-        row = []
-        for V in Vs:
-            row.append(sigma(track, float(v), field, float(V), convention, n, method, **kw))
-            if progress is not None:
-                progress(row[-1])
-        res.append(row)
-    ez = np.array([[c.err_z for c in row] for row in res])
-    eu = np.array([[c.err_u for c in row] for row in res])
-    return ez, eu, res

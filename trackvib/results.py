@@ -54,8 +54,10 @@ def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | N
     ``form``: weak form of the FE convective term (default
     :data:`trackvib.psam.DEFAULT_FORM`).
 
-    Returns ``(err_z, err_u, results)`` exactly as :func:`trackvib.psam.sigma_grid`, whose
-    cells it computes in parallel and caches.
+    Returns ``(err_z, err_u, results)``: the relative errors [%] of sigma_z (Table 1) and
+    sigma_u (Table 2) for speeds ``vs`` (rows, default the paper's) and variation
+    coefficients ``Vs`` (columns), and ``results[i][j]`` the :class:`~trackvib.psam.SigmaResult`
+    of each cell (:func:`table_cell`, computed in parallel and cached).
     """
     convention = ADOPTED_CONVENTION if convention is None else convention
     form = DEFAULT_FORM if form is None else form

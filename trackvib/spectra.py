@@ -33,6 +33,7 @@ import math
 import warnings
 
 import numpy as np
+from scipy.integrate import quad
 
 from .field import SPECTRUM_READINGS, S_KK_moving
 from .frf import METHODS, check_speed, frf
@@ -99,7 +100,8 @@ def _rule_options(rule):
     return r
 
 
-def frequency_range(track: Track, v, xc_max, below=3.0, above=2.5):
+def frequency_range(track: Track, v, xc_max, below=RULE_DEFAULT["below"],
+                    above=RULE_DEFAULT["above"]):
     r""":math:`(\omega_{lo}, \omega_{hi})` per speed [rad/s].
 
     :math:`\omega_{lo} = 10^{-\text{below}}\min(v/x_{c,max},\ \omega_0,\ v|\bar K|_{min},
@@ -113,13 +115,15 @@ def frequency_range(track: Track, v, xc_max, below=3.0, above=2.5):
     return np.minimum(lo, v / xc_max) * 10.0 ** (-below), hi * 10.0 ** above
 
 
-def frequency_rule(track: Track, v, xc_max, nodes=8, per_decade=2.0, below=3.0, above=2.5):
+def frequency_rule(track: Track, v, xc_max, nodes=RULE_DEFAULT["nodes"],
+                   per_decade=RULE_DEFAULT["per_decade"], below=RULE_DEFAULT["below"],
+                   above=RULE_DEFAULT["above"]):
     r"""A fixed (non-adaptive) rule for :math:`\int_0^\infty f(\omega)\,d\omega`, one row per speed.
 
     Gauss-Legendre with ``nodes`` points on :math:`[0,\omega_{lo}]` and on each of
     ``per_decade`` equal panels per decade in :math:`\ln\omega` up to :math:`\omega_{hi}`
-    (:func:`frequency_range`); the same number of panels for all speeds.  This is the
-    starting grid of the adaptive rule used by :func:`sigma_bar`.
+    (:func:`frequency_range`); the same number of panels for all speeds.  With the defaults
+    (:data:`RULE_DEFAULT`) this is the starting grid of the adaptive rule of :func:`sigma_bar`.
 
     Returns
     -------
@@ -320,7 +324,6 @@ def sigma_bar_quad(track: Track, v: float, xc: float, spectrum="consistent", x=0
     absorbs the Lorentzian, :math:`\bar\sigma^2 = \frac{2}{\pi}\int_0^{\pi/2}|H(\omega)|^2 d\theta`
     (times v for the printed reading), split at the FRF scales.  Slow; for tests.
     """
-    from scipy.integrate import quad
     v = float(check_speed(v))
     xc = float(_check_xc(xc))
     ws = v / xc

@@ -25,15 +25,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.linalg import eigvals
 
 from ..params import ParameterError, Track, check_positive
+from .boundary import dynamic_stiffness, localised_boundary
 from .elements import element_matrices, exponential_gram, linear_gram
 
 __all__ = ["Mesh", "FEModel", "make_mesh", "assemble", "vehicle_row", "VehicleRow",
-           "BANDWIDTH", "to_banded"]
+           "BANDWIDTH", "to_banded",
+           "pencil_eigenvalues", "MAX_DENSE_DOFS"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
 BANDWIDTH = 5
+#: largest model :func:`pencil_eigenvalues` hands to the dense generalised eigensolver
+#: (a 2n x 2n pencil)
+MAX_DENSE_DOFS = 2000
 
 
 def to_banded(A, kl: int = BANDWIDTH, ku: int = BANDWIDTH, extra: int = 0) -> np.ndarray:
@@ -144,6 +150,22 @@ class FEModel:
         vals = np.concatenate(vals)
         return sp.csr_matrix((vals, (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
 
+    def exact_boundary(self, omega) -> sp.csr_matrix:
+        """The exact transparent boundaries at frequency ``omega``: the dynamic stiffness
+        :math:`S(\omega)` of both half-spaces (:func:`.boundary.dynamic_stiffness`, weak form
+        ``self.form``) on the end nodes (complex)."""
+        tr, v = self.track, self.v
+        return self.boundary_matrix(dynamic_stiffness(tr, v, omega, "behind", self.form),
+                                    dynamic_stiffness(tr, v, omega, "front", self.form))
+
+    def localised_boundary(self, omega_e, mass: bool = False):
+        """The narrow-band boundaries localised at ``omega_e`` (:func:`.boundary.localised_boundary`,
+        weak form ``self.form``; ``mass``: the three-term fit) as three real sparse matrices
+        ``(K_b, C_b, M_b)``."""
+        Kb, Cb, Mb = zip(*(localised_boundary(self.track, self.v, omega_e, s, mass=mass,
+                                              form=self.form) for s in ("behind", "front")))
+        return self.boundary_matrix(*Kb), self.boundary_matrix(*Cb), self.boundary_matrix(*Mb)
+
     def _element_scatter(self, blocks):
         """Assemble per-element 4x4 blocks (shape (ne, 4, 4)) into a csr matrix."""
         mesh = self.mesh
@@ -213,6 +235,21 @@ def vehicle_row(track: Track) -> VehicleRow:
                           0.0, 0.0, load, True)
     return VehicleRow(veh.m0, veh.c0, veh.k0, veh.contact_damping, veh.contact_stiffness,
                       load, False)
+
+
+def pencil_eigenvalues(M, C, K, max_dofs: int = MAX_DENSE_DOFS) -> np.ndarray:
+    r"""The finite eigenvalues s of the quadratic pencil :math:`s^2M + sC + K` (free motions
+    :math:`e^{st}`): the generalised eigenproblem of the first-order form, dense (for models
+    of at most ``max_dofs`` DOFs).  :math:`\max\operatorname{Re}s > 0` means growing modes,
+    :math:`1/\min(-\operatorname{Re}s)` is the decay time of the least damped one."""
+    M, C, K = (A.toarray() if sp.issparse(A) else np.asarray(A) for A in (M, C, K))
+    n = M.shape[0]
+    if n > max_dofs:
+        raise ParameterError(f"pencil_eigenvalues: {n} DOFs is too many for the dense eigensolver "
+                             f"(at most {max_dofs})")
+    Z, I = np.zeros((n, n)), np.eye(n)
+    ev = eigvals(np.block([[Z, I], [-K, -C]]), np.block([[I, Z], [Z, M]]))
+    return ev[np.isfinite(ev)]
 
 
 def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel:

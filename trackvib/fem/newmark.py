@@ -26,7 +26,6 @@ from scipy.sparse.linalg import spsolve
 
 from ..params import ParameterError
 from .assembly import BANDWIDTH, FEModel, assemble, to_banded
-from .boundary import localised_boundary
 from .discretisation import newmark_mesh, newmark_steps
 from .periodic import quasi_static
 
@@ -80,11 +79,8 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     dt, N, _ = newmark_steps(track, v, kappa, mesh.Le, dt)
     we = kappa * v
     n = model.ndof
-    Kb, Cb, Mb = zip(*(localised_boundary(track, v, we, s, form=model.form)
-                       for s in ("behind", "front")))
-    M = (model.M + model.boundary_matrix(*Mb)).tocsr()
-    C = (model.C + model.boundary_matrix(*Cb)).tocsr()
-    K = (model.K + model.boundary_matrix(*Kb)).tocsr()
+    Kb, Cb, Mb = model.localised_boundary(we)
+    M, C, K = (model.M + Mb).tocsr(), (model.C + Cb).tocsr(), (model.K + Kb).tocsr()
     abar = quasi_static(model)            # K_b = S(0): the same quasi-static state
     G = model.gram_exponential(kappa)
     kA = track.kbar * A

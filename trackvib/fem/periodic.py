@@ -23,6 +23,8 @@ nodes, the truncation of the beam is exact at every frequency, so:
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -35,16 +37,15 @@ from .boundary import dynamic_stiffness
 __all__ = ["system_matrix", "quasi_static", "first_order", "harmonic_balance",
            "PeriodicResponse", "SOLVERS"]
 
-
-def _boundary(model: FEModel, omega):
-    tr, v = model.track, model.v
-    return model.boundary_matrix(dynamic_stiffness(tr, v, omega, "behind", model.form),
-                                 dynamic_stiffness(tr, v, omega, "front", model.form))
+#: the adaptive harmonic balance starts with H harmonics for A below each bound: a first
+#: guess only (H is raised until the truncation test passes, so it changes the cost, not the
+#: result beyond tol); larger A spreads the response over more harmonics
+START_HARMONICS = ((0.05, 3), (0.2, 4), (math.inf, 6))
 
 
 def system_matrix(model: FEModel, omega: float) -> sp.csc_matrix:
     """:math:`\\bar K + S(\\omega) - i\\omega C - \\omega^2 M` (complex; real for omega = 0)."""
-    A = model.K + _boundary(model, omega)
+    A = model.K + model.exact_boundary(omega)
     if omega != 0.0:
         A = A - 1j * omega * model.C - omega ** 2 * model.M
     else:
@@ -351,7 +352,7 @@ def harmonic_balance(model: FEModel, kappa: float, A: float, H=None, tol=1e-8,
     if H is not None:
         a, dev0 = solve(int(H))
         return PeriodicResponse(model, kappa, A, a, abar, dev0)
-    H = 3 if A < 0.05 else (4 if A < 0.2 else 6)
+    H = next(h for a_max, h in START_HARMONICS if A < a_max)
     idx = (model.mesh.iz, model.mesh.iu0)
     while True:
         a, dev0 = solve(H)

@@ -15,7 +15,6 @@ import numpy as np
 from scipy.linalg import solve_banded
 
 from ..fem.assembly import BANDWIDTH, assemble, to_banded
-from ..fem.boundary import dynamic_stiffness, localised_boundary
 from ..fem.elements import linear_gram
 from ..fem.periodic import quasi_static
 from ..field import S_KK_aliased
@@ -65,9 +64,8 @@ def first_order_sigma(track: Track, v: float, xc: float, setup: Setup, time: str
     kl = ku = BANDWIDTH
     bK, bC, bM = (to_banded(A, kl, ku).astype(complex) for A in (model.K, model.C, model.M))
     if boundary == "localised":
-        Kb, Cb, _ = zip(*(localised_boundary(track, v, setup.omega_b, s) for s in ("behind", "front")))
-        bKb = to_banded(model.boundary_matrix(*Kb), kl, ku)
-        bCb = to_banded(model.boundary_matrix(*Cb), kl, ku)
+        Kb, Cb, _ = model.localised_boundary(setup.omega_b)
+        bKb, bCb = to_banded(Kb, kl, ku), to_banded(Cb, kl, ku)
     h, dt = setup.h, setup.dt(v)
     kmax = np.pi / h if field == "grid" else np.pi / mesh.Le
     thmax = math.atan(xc * kmax)
@@ -117,9 +115,7 @@ def first_order_sigma(track: Track, v: float, xc: float, setup: Setup, time: str
             if boundary == "localised":
                 ab = ab + bKb + s * bCb
             else:
-                Sb = model.boundary_matrix(dynamic_stiffness(track, v, omt, "behind"),
-                                           dynamic_stiffness(track, v, omt, "front"))
-                ab = ab + to_banded(Sb, kl, ku)
+                ab = ab + to_banded(model.exact_boundary(omt), kl, ku)
             Y = solve_banded((kl, ku), ab, -load(kappa))
             jac = (1.0 + (xc * kappa) ** 2) / xc
             f = 2.0 * wq * jac * spectrum(kappa)

@@ -16,22 +16,19 @@ element is split into :math:`n_s` sub-intervals (:func:`trackvib.fem.elements.li
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import eigvals, lapack
+from scipy.linalg import lapack
 
-from ..fem.assembly import BANDWIDTH, assemble, to_banded
-from ..fem.boundary import localised_boundary
+from ..fem.assembly import BANDWIDTH, assemble, pencil_eigenvalues, to_banded
 from ..fem.elements import linear_gram
 from ..fem.periodic import quasi_static
 from ..params import ParameterError, Track, check_positive
 from .setup import Setup
 
-__all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS", "MAX_DENSE_DOFS"]
+__all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS"]
 
 #: |k^| bound used for the contraction estimate, in units of sigma_k (a Gaussian field
 #: exceeds 6 sigma with probability 2e-9 per point)
 K_BOUND_SIGMAS = 6.0
-#: largest model slowest_decay hands to the dense generalised eigensolver (2n x 2n pencil)
-MAX_DENSE_DOFS = 2000
 
 
 class ParametricModel:
@@ -44,10 +41,9 @@ class ParametricModel:
         self.dt = setup.dt(v)
         model = assemble(track, v, mesh)
         self.fe = model
-        Kb, Cb, Mb = zip(*(localised_boundary(track, v, setup.omega_b, s) for s in ("behind", "front")))
-        self.M = (model.M + model.boundary_matrix(*Mb)).tocsr()
-        self.C = (model.C + model.boundary_matrix(*Cb)).tocsr()
-        self.K = (model.K + model.boundary_matrix(*Kb)).tocsr()
+        Kb, Cb, Mb = model.localised_boundary(setup.omega_b)
+        self.M, self.C, self.K = ((model.M + Mb).tocsr(), (model.C + Cb).tocsr(),
+                                  (model.K + Kb).tocsr())
         self.abar = quasi_static(model)
         n = model.ndof
         dt = self.dt
@@ -124,15 +120,9 @@ class ParametricModel:
 def slowest_decay(track: Track, v: float, setup: Setup) -> float:
     r"""Decay time [s] of the least damped free motion of the constant (k^ = 0) FE model with
     its localised boundaries: :math:`1/\min(-\operatorname{Re}s)` over the eigenvalues s of
-    the quadratic pencil :math:`s^2M + sC + K` (dense; meant for the small Monte Carlo
-    meshes).  A burn-in of :math:`\ln(10^6)` decay times removes the start-up transient
-    to 1e-6 of its size."""
+    the quadratic pencil :math:`s^2M + sC + K` (:func:`~trackvib.fem.assembly.pencil_eigenvalues`,
+    dense; meant for the small Monte Carlo meshes).  A burn-in of :math:`\ln(10^6)` decay
+    times removes the start-up transient to 1e-6 of its size."""
     mdl = ParametricModel(track, check_positive("v (speed)", v), setup)
-    M, C, K = (A.toarray() for A in (mdl.M, mdl.C, mdl.K))
-    n = M.shape[0]
-    if n > MAX_DENSE_DOFS:
-        raise ParameterError(f"slowest_decay: {n} DOFs is too many for the dense eigensolver")
-    Z, I = np.zeros((n, n)), np.eye(n)
-    ev = eigvals(np.block([[Z, I], [-K, -C]]), np.block([[I, Z], [Z, M]]))
-    ev = ev[np.isfinite(ev)]
+    ev = pencil_eigenvalues(mdl.M, mdl.C, mdl.K)
     return float(1.0 / np.min(-ev.real))
