@@ -151,7 +151,7 @@ class FEModel:
         return sp.csr_matrix((vals, (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
 
     def exact_boundary(self, omega) -> sp.csr_matrix:
-        """The exact transparent boundaries at frequency ``omega``: the dynamic stiffness
+        r"""The exact transparent boundaries at frequency ``omega``: the dynamic stiffness
         :math:`S(\omega)` of both half-spaces (:func:`.boundary.dynamic_stiffness`, weak form
         ``self.form``) on the end nodes (complex)."""
         tr, v = self.track, self.v
