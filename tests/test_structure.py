@@ -20,9 +20,10 @@ MAX_LINES = 400
 #: The root package ``trackvib`` (its ``__init__``, a facade with ``__version__``) is outside
 #: the layers; it still takes part in the cycle check.
 LAYERS = [
-    ("foundations", ["params", "presets", "paper", "sweep"]),
+    ("foundations", ["params", "presets", "paper", "cache", "sweep"]),
     ("closed-form model", ["dispersion", "fastroots", "green", "quasistatic", "derivation"]),
-    ("perturbation method", ["field", "frf", "spectra", "study"]),
+    ("perturbation method", ["field", "frf", "spectra", "study", "volterra", "second_order",
+                             "validity"]),
     ("finite elements", ["fem"]),
     ("P-SAM and Monte Carlo", ["psam", "montecarlo"]),
     ("shared results and report", ["results", "report", "plots"]),

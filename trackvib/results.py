@@ -6,36 +6,24 @@ computed through :func:`trackvib.sweep.sweep`: cell by cell on all cores, with p
 and cached under a key of the parameters and the code version, so the second chapter that
 asks finds them on disk and an interrupted computation resumes.
 
-The cache directory is ``$TRACKVIB_CACHE`` if set, else ``_build/cache`` beside the
-package in a source checkout (the build folder is not in git), else
-``~/.cache/trackvib``.  Deleting it only costs time.
+The cache directory is :func:`trackvib.cache.cache_dir` (``$TRACKVIB_CACHE`` if set);
+:mod:`trackvib.cache` says how entries are keyed and pruned.
 """
 from __future__ import annotations
-
-import os
-from pathlib import Path
 
 import numpy as np
 
 from . import montecarlo as mc
+from .cache import cache_dir
+from .fem.discretisation import METHODS
+from .fem.elements import FORMS
 from .paper import TABLE_V, TABLE_VARIATION
-from .params import Field, ParameterError, Track
+from .params import Field, ParameterError, Track, check_choice, check_integer
 from .presets import preset, preset_field
-from .psam import ADOPTED_CONVENTION, DEFAULT_FORM, sigma
+from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM, sigma
 from .sweep import sweep
 
 __all__ = ["cache_dir", "table_cell", "table_grid", "montecarlo_verification", "MC_DURATION"]
-
-
-def cache_dir() -> Path:
-    """Where shared results are cached (see the module docstring)."""
-    env = os.environ.get("TRACKVIB_CACHE")
-    if env:
-        return Path(env)
-    root = Path(__file__).resolve().parents[1]
-    if (root / "pyproject.toml").is_file() and (root / "_toc.yml").is_file():
-        return root / "_build" / "cache"
-    return Path.home() / ".cache" / "trackvib"
 
 
 def table_cell(track: Track, field: Field, v: float, V: float, convention: str, n: int,
@@ -59,8 +47,11 @@ def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | N
     coefficients ``Vs`` (columns), and ``results[i][j]`` the :class:`~trackvib.psam.SigmaResult`
     of each cell (:func:`table_cell`, computed in parallel and cached).
     """
-    convention = ADOPTED_CONVENTION if convention is None else convention
-    form = DEFAULT_FORM if form is None else form
+    convention = check_choice("convention", ADOPTED_CONVENTION if convention is None else convention,
+                              CONVENTIONS)
+    form = check_choice("form", DEFAULT_FORM if form is None else form, FORMS)
+    check_choice("method", method, METHODS)
+    n = check_integer("n (number of wavenumbers)", n, 2)      # before any worker starts
     vs = list(TABLE_V if vs is None else vs)
     Vs = list(TABLE_VARIATION if Vs is None else Vs)
     tasks = [dict(track=track, field=field, v=float(v), V=float(V), convention=convention,

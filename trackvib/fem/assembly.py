@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import eigvals
 
-from ..params import ParameterError, Track, check_positive
+from ..params import ParameterError, Track, check_nonnegative, check_positive
 from .boundary import dynamic_stiffness, localised_boundary
 from .elements import element_matrices, exponential_gram, linear_gram
 
@@ -63,14 +63,17 @@ class Mesh:
 
     @property
     def x(self) -> np.ndarray:
+        """Node positions x~ [m]."""
         return self.Le * np.arange(-self.n_behind, self.n_front + 1, dtype=float)
 
     @property
     def n_nodes(self) -> int:
+        """Number of nodes."""
         return self.n_behind + self.n_front + 1
 
     @property
     def n_elements(self) -> int:
+        """Number of elements."""
         return self.n_nodes - 1
 
     @property
@@ -80,6 +83,7 @@ class Mesh:
 
     @property
     def ndof(self) -> int:
+        """Number of DOFs: (u, theta) per node and the vehicle's z."""
         return 2 * self.n_nodes + 1
 
     @property
@@ -100,9 +104,11 @@ class Mesh:
 
     @property
     def length(self) -> float:
+        """Length of the domain [m]."""
         return self.Le * self.n_elements
 
     def boundary_dofs(self, side):
+        """The (u, theta) indices of the end node on ``side`` ("behind" or "front")."""
         return self.dofs(0 if side == "behind" else self.n_nodes - 1)
 
 
@@ -137,6 +143,7 @@ class FEModel:
 
     @property
     def ndof(self):
+        """Number of DOFs of the mesh."""
         return self.mesh.ndof
 
     def boundary_matrix(self, behind, front) -> sp.csr_matrix:
@@ -146,7 +153,9 @@ class FEModel:
         rows, cols, vals = [], [], []
         for side, blk in (("behind", behind), ("front", front)):
             d = self.mesh.boundary_dofs(side)
-            rows.append(np.repeat(d, 2)); cols.append(np.tile(d, 2)); vals.append(np.ravel(blk))
+            rows.append(np.repeat(d, 2))
+            cols.append(np.tile(d, 2))
+            vals.append(np.ravel(blk))
         vals = np.concatenate(vals)
         return sp.csr_matrix((vals, (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
 
@@ -257,8 +266,7 @@ def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel
 
     ``form``: the weak form of the convective term (:func:`.elements.element_matrices`);
     the solvers apply the boundary terms that belong to it from ``model.form``."""
-    if not (np.isfinite(v) and v >= 0):
-        raise ParameterError(f"v must be >= 0 [m/s], got {v!r}")
+    check_nonnegative("v", v, "m/s")
     Me, Ce, Ke = element_matrices(track, v, mesh.Le, form)
     ne = mesh.n_elements
     model = FEModel(track, float(v), mesh, None, None, None, None, form)

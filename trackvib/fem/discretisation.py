@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..dispersion import roots
-from ..params import ParameterError, Track
+from ..params import ParameterError, Track, check_positive, check_wavenumber
 from ..quasistatic import quasistatic_exponents
 from .assembly import Mesh, make_mesh
 
@@ -92,10 +92,8 @@ class Rules:
 def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
     """The paper's rules for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
     largest allowed one)."""
-    if not (np.isfinite(kappa) and kappa > 0):
-        raise ParameterError(f"kappa must be > 0 [rad/m], got {kappa!r}")
-    if not (np.isfinite(v) and v > 0):
-        raise ParameterError(f"v must be > 0 [m/s] for a parametric excitation, got {v!r}")
+    check_wavenumber(kappa)
+    check_positive("v", v, "m/s")
     we = kappa * v
     K0 = roots(track, v, 0.0)
     Ke = roots(track, v, we)
@@ -212,9 +210,7 @@ def newmark_steps(track: Track, v: float, kappa: float, Le: float, dt=None):
                              f"(at most {r.Le_max:.4g} m)")
     if dt is None:
         dt = r.dt_max
-    elif not (np.isfinite(dt) and dt > 0):
-        raise ParameterError(f"dt must be > 0 [s], got {dt!r}")
-    elif dt > r.dt_max * (1 + 1e-9):
+    elif check_positive("dt", dt, "s") > r.dt_max * (1 + 1e-9):
         raise ParameterError(
             f"dt = {dt:g} s violates the discretisation rules: at most {r.dt_max:.4g} s "
             f"(Courant number {COURANT} for wave speed {r.wave_speed:.4g} m/s with Le = "

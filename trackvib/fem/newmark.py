@@ -24,7 +24,7 @@ import numpy as np
 from scipy.linalg import lapack
 from scipy.sparse.linalg import spsolve
 
-from ..params import ParameterError
+from ..params import NumericalError, check_amplitude
 from .assembly import BANDWIDTH, FEModel, assemble, to_banded
 from .discretisation import newmark_mesh, newmark_steps
 from .periodic import quasi_static
@@ -32,8 +32,9 @@ from .periodic import quasi_static
 __all__ = ["StationarityError", "NewmarkResult", "integrate", "newmark_model"]
 
 
-class StationarityError(ParameterError):
-    """The time integration did not reach a stationary state within ``max_periods``."""
+class StationarityError(NumericalError):
+    """The time integration did not reach a stationary state within ``max_periods`` (or
+    diverged); a :class:`~trackvib.params.NumericalError`."""
 
 
 def newmark_model(track, v: float, kappa: float, Le=None, domain=None,
@@ -46,6 +47,8 @@ def newmark_model(track, v: float, kappa: float, Le=None, domain=None,
 
 @dataclass
 class NewmarkResult:
+    """Result of :func:`integrate`: stationary rms values, run length and the histories."""
+
     rms_z: float
     rms_u: float
     stationary: bool
@@ -72,9 +75,7 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     against the rules (:func:`~.discretisation.newmark_steps`); by default the largest
     allowed step.  ``keep_periods`` periods of history (None: all) are returned for plotting.
     """
-    if not (np.isfinite(A) and 0 <= A < 1):
-        raise ParameterError(f"amplitude A must satisfy 0 <= A < 1 (else the foundation "
-                             f"stiffness kbar(1 + A cos) becomes non-positive), got {A!r}")
+    check_amplitude(A)
     track, v, mesh = model.track, model.v, model.mesh
     dt, N, _ = newmark_steps(track, v, kappa, mesh.Le, dt)
     we = kappa * v
@@ -101,7 +102,8 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         ab = base + cosw[j] * gr + sinw[j] * gi
         lu, piv, info = lapack.dgbtrf(ab, kl, ku)
         if info != 0:
-            raise ParameterError(f"singular effective matrix at step {j} (info {info})")
+            raise NumericalError(f"Newmark: singular effective matrix at step {j} (LAPACK info "
+                                 f"{info}); reduce dt")
         if store:
             lu_cache[j] = (lu, piv)
         return lu, piv
@@ -133,11 +135,12 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
         steps += N
         if not np.all(np.isfinite(x)):
             raise StationarityError(f"the time integration diverged in period {p} "
-                                    f"(dt = {dt:.4g} s, Le = {mesh.Le:.4g} m)")
+                                    f"(dt = {dt:.4g} s, Le = {mesh.Le:.4g} m); reduce dt")
         hist_z.append(zs)
         hist_u.append(us)
         if keep_periods is not None and len(hist_z) > keep_periods:
-            hist_z.pop(0); hist_u.pop(0)
+            hist_z.pop(0)
+            hist_u.pop(0)
         rz, ru = math.sqrt(np.mean(zs ** 2)), math.sqrt(np.mean(us ** 2))
         rms_hist.append((rz, ru))
         if p >= 2:
