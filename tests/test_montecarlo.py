@@ -90,6 +90,7 @@ def test_burn_in_decay(track, setup):
     assert 0.1 < tau < 1.0          # 4 s of burn-in = 15 decay times
 
 
+@pytest.mark.slow                        # ~3.5 s
 def test_small_V_matches_perturbation(track, setup, first_order):
     from trackvib.spectra import sigma_bar
     ref = [float(a) for a in sigma_bar(track, V50, XC)]
@@ -175,7 +176,21 @@ def test_negative_stiffness_policy(track, setup, first_order):
     assert a.negatives == c.negatives                 # same field, same count
     assert 0 < a.negatives["excursions"] <= a.negatives["points"]
     assert a.sigma_z != c.sigma_z                     # clipping acts
-    assert mc.negative_fraction(0.3) == pytest.approx(4.29e-4, rel=1e-2)
+
+
+def test_negative_fraction_against_the_sampled_field():
+    """P(kbar + k < 0) = Phi(-1/V) against the fraction of negative points of the sampled
+    field itself (400 realisations x 1000 points spaced x_c, V = 0.45).  Neighbours are
+    correlated (rho = e^-1), which widens the binomial standard error by at most
+    sqrt((1 + rho) / (1 - rho)); 4 such errors are 8 % of the fraction, whereas a wrong
+    reading such as Phi(-1/(sqrt(2) V)) would be off by a factor 4."""
+    from trackvib.field import sample_ou
+    V = 0.45
+    k = sample_ou(1000, XC, XC, size=400, seed=7)          # sigma_k = 1: k / kbar = 1 + V k
+    frac = float(np.mean(1 + V * k < 0))
+    p, rho = mc.negative_fraction(V), math.exp(-1.0)
+    se = math.sqrt(p * (1 - p) / k.size * (1 + rho) / (1 - rho))
+    assert abs(frac - p) < 4 * se, (frac, p, se)
 
 
 @pytest.mark.parametrize("kw, name", [
@@ -204,6 +219,7 @@ def test_bad_setup_and_too_large_dt(track):
                     burn_in=0.0, progress=False, first_order=(1.0, 1.0))
 
 
+@pytest.mark.slow                        # ~3 s, starts worker processes
 def test_groups_and_jobs_do_not_change_the_result(track, setup, first_order, tmp_path):
     kw = dict(n_real=4, duration=1.0, burn_in=0.5, batch_time=0.5, seed=4, progress=False,
               first_order=first_order, n_groups=2)

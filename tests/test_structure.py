@@ -25,9 +25,9 @@ LAYERS = [
     ("perturbation method", ["field", "frf", "spectra", "study", "volterra", "second_order",
                              "validity"]),
     ("finite elements", ["fem"]),
-    ("P-SAM and Monte Carlo", ["psam", "montecarlo"]),
+    ("P-SAM and Monte Carlo", ["psam", "montecarlo", "opensees", "crosscheck"]),
     ("shared results and report", ["results", "report", "plots"]),
-    ("command line", ["cli", "__main__"]),
+    ("command line", ["cli_options", "cli", "__main__"]),
 ]
 
 

@@ -16,90 +16,17 @@ the same way (a ``_add_<name>`` that declares its options and a ``_run_<name>``)
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
 
 from .fem.discretisation import METHODS as FE_METHODS
 from .fem.elements import FORMS
 from .frf import METHODS as FRF_METHODS
-from .params import VEHICLE_KINDS, NumericalError, ParameterError
+from .cli_options import (EXIT_BAD_INPUT, EXIT_NUMERICAL, CLIError, _emit, _float, _one_line,
+                          _Parser, add_track_options, track_from_args)
+from .params import NumericalError, ParameterError
 from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM
-from .presets import preset, preset_names
 
-__all__ = ["main", "build_parser", "track_from_args"]
-
-#: flat parameter name -> (help text, unit)
-TRACK_OPTIONS = {
-    "EI": ("bending stiffness of the beam", "N m^2"),
-    "kbar": ("mean vertical foundation stiffness", "N/m^2"),
-    "G": ("shear stiffness of the foundation", "N m/m"),
-    "m": ("beam mass per unit length", "kg/m"),
-    "zeta": ("vertical damping ratio of the foundation, Eq. (45)", "-"),
-    "beta": ("shear damping ratio of the foundation, Eq. (45)", "-"),
-    "m0": ("vehicle mass", "kg"),
-    "omega0": ("vehicle eigenfrequency, Eq. (45)", "rad/s"),
-    "zeta0": ("vehicle damping ratio, Eq. (45)", "-"),
-    "g": ("gravitational acceleration", "m/s^2"),
-}
-
-
-#: exit status for bad input (ParameterError, malformed command line)
-EXIT_BAD_INPUT = 2
-#: exit status for a numerical failure on valid input (NumericalError)
-EXIT_NUMERICAL = 3
-
-
-def _one_line(exc: Exception) -> str:
-    return " ".join(str(exc).split())
-
-
-class CLIError(Exception):
-    """Bad command-line input: reported as one line on stderr, exit status 2."""
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):            # argparse's own errors: one line, exit 2
-        raise CLIError(message)
-
-
-def _float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
-
-
-def add_track_options(p: argparse.ArgumentParser) -> None:
-    """The TRACK options shared by every sub-command."""
-    g = p.add_argument_group("TRACK (preset and overrides, SI units)")
-    g.add_argument("--preset", default="verification", metavar="NAME",
-                   help="named parameter set: " + ", ".join(preset_names())
-                   + " (default: verification)")
-    for name, (text, unit) in TRACK_OPTIONS.items():
-        g.add_argument(f"--{name}", type=_float, metavar="X", help=f"{text} [{unit}]")
-    g.add_argument("--vehicle", choices=VEHICLE_KINDS, default="sdof",
-                   help="sdof: the spring-mass vehicle of Eq. (5) (default); force: a constant "
-                        "moving force -m0 g (no suspension; --omega0 and --zeta0 unused)")
-    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-
-
-def track_from_args(args):
-    """The Track named by ``--preset`` with the given overrides and ``--vehicle`` applied."""
-    overrides = {k: getattr(args, k) for k in TRACK_OPTIONS if getattr(args, k) is not None}
-    return preset(args.preset).replace(**overrides).with_vehicle_kind(args.vehicle)
-
-
-def _emit(args, obj: dict, lines) -> None:
-    if args.json:
-        print(json.dumps(obj))
-    else:
-        for line in lines:
-            print(line)
-
+__all__ = ["main", "build_parser"]
 
 # --- vcr ---------------------------------------------------------------------------
 def _add_vcr(sub):
@@ -285,13 +212,14 @@ def _run_sigma(args):
         from .second_order import coefficients
         res = [coefficients(track, v, args.xc).as_dict() for v in args.v]
         keys = ("c2_z", "c2_u", "c2_z_psam", "c2_u_psam", "mean_shift_u")
-        for k in keys:
-            obj[k] = [float(r[k]) for r in res]
+        for k in keys:                  # None: undefined (the moving force has no vehicle response)
+            obj[k] = [None if r[k] is None else float(r[k]) for r in res]
         obj["order"] = 2
         lines.append("second order (sigma/sigma_1 - 1 = c2 V^2; P-SAM: harmonic sqrt(2) V kbar; "
                      "mean shift E[u_2]/(V^2 u_bar(0)))")
         lines.append(f"{'v [m/s]':<10}" + "".join(f"{k:>14}" for k in keys))
-        lines += [f"{v:<10g}" + "".join(f"{r[k]:>14.6f}" for k in keys)
+        lines += [f"{v:<10g}" + "".join(f"{'n/a':>14}" if r[k] is None else f"{r[k]:>14.6f}"
+                                        for k in keys)
                   for v, r in zip(args.v, res)]
     _emit(args, obj, lines)
 
@@ -335,6 +263,28 @@ def _run_cache(args):
     _emit(args, obj, lines)
 
 
+# --- store (long computations whose results the book reads) ---------------------------
+def _add_store(sub):
+    p = sub.add_parser("store", help="run a long study once and store its results for the book",
+                       description="opensees: the fixed-frame OpenSees cross-check of the moving "
+                                   "force (convergence study and every case, with the book's "
+                                   "periodic and Newmark values and wall times), written to "
+                                   "book/data/opensees_cases.json (tens of minutes; needs "
+                                   "openseespy and the system BLAS/LAPACK).")
+    p.add_argument("what", choices=("opensees",), help="which study")
+    p.add_argument("--out", metavar="PATH", help="output file (default: the book's data file)")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    return p
+
+
+def _run_store(args):
+    from . import crosscheck
+    path = crosscheck.DATA_FILE if args.out is None else args.out
+    data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
+    _emit(args, {"path": str(path), "cases": len(data["cases"]), "wall": data["total_wall"]},
+          [f"wrote {path}: {len(data['cases'])} cases in {data['total_wall']:.0f} s"])
+
+
 COMMANDS = {
     "vcr": (_add_vcr, _run_vcr),
     "quasistatic": (_add_quasistatic, _run_quasistatic),
@@ -342,6 +292,7 @@ COMMANDS = {
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
     "cache": (_add_cache, _run_cache),
+    "store": (_add_store, _run_store),
 }
 
 
@@ -353,6 +304,7 @@ EXAMPLES = """examples:
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
   python -m trackvib cache info
+  python -m trackvib store opensees
 
 Each computing command takes the TRACK options (--preset NAME and overrides such as --EI,
 --kbar); COMMAND --help lists them.
