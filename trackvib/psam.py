@@ -61,6 +61,7 @@ __all__ = ["single_harmonic", "spectrum_kk", "amplitude_for", "sigma", "SigmaRes
 #: for the verification track at 25-100 m/s they give sigma_bar to 2e-14 of
 #: :func:`trackvib.spectra.sigma_bar` and wavenumbers within 1e-6 of a 30000-point grid
 PLACEMENT_POINTS = 3000
+
 CONVENTIONS = ("variance", "amplitude")
 #: the convention that reproduces the paper's Tables 1-2 (book/which_parameters.ipynb)
 ADOPTED_CONVENTION = "amplitude"
