@@ -22,12 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import lapack
-from scipy.sparse.linalg import spsolve
 
 from ..params import NumericalError, check_amplitude
 from .assembly import BANDWIDTH, FEModel, assemble, to_banded
 from .discretisation import newmark_mesh, newmark_steps
-from .periodic import quasi_static
+from .periodic import quasi_static, sparse_solve
 
 __all__ = ["StationarityError", "NewmarkResult", "integrate", "newmark_model"]
 
@@ -112,7 +111,7 @@ def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-
     x = abar.copy()
     xd = np.zeros(n)
     Kh0 = kA * G.real
-    xdd = spsolve(M.tocsc(), model.F - K @ x - Kh0 @ x)
+    xdd = sparse_solve(M.tocsc(), model.F - K @ x - Kh0 @ x, "mass matrix (initial acceleration)")
     iz, iu = mesh.iz, mesh.iu0
     zbar, ubar = abar[iz], abar[iu]
     hist_z, hist_u, rms_hist = [], [], []

@@ -21,7 +21,7 @@ from scipy.linalg import lapack
 from ..fem.assembly import BANDWIDTH, assemble, pencil_eigenvalues, to_banded
 from ..fem.elements import linear_gram
 from ..fem.periodic import quasi_static
-from ..params import ParameterError, Track, check_positive
+from ..params import NumericalError, Track, check_positive
 from .setup import Setup
 
 __all__ = ["ParametricModel", "slowest_decay", "K_BOUND_SIGMAS"]
@@ -53,7 +53,8 @@ class ParametricModel:
         ab = to_banded(A0, kl, ku, extra=kl)
         self.lu, self.piv, info = lapack.dgbtrf(ab, kl, ku)
         if info != 0:                                          # pragma: no cover
-            raise ParameterError(f"singular effective matrix (info {info})")
+            raise NumericalError(f"Monte Carlo: singular effective Newmark matrix (LAPACK info "
+                                 f"{info}); reduce dt (raise steps_per_element)")
         self.n = n
         nn = mesh.n_nodes
         self.beam = mesh.dofs(np.arange(nn)).reshape(-1)       # (2 nn,) node-major
