@@ -52,7 +52,7 @@ ELEMENTS_PER_STIFFNESS_WAVELENGTH = 10
 STEPS_PER_VEHICLE_PERIOD = 100
 
 # --- this reproduction's choices
-#: elements per shortest flexural length scale 2 pi/|K| for the periodic solver
+#: elements per shortest flexural length scale ``2 pi/|K|`` for the periodic solver
 #: (finer than the paper's 5; chosen when only the paper's form existed, whose convective
 #: term converges as Le^2 -- kept, so that form="paper" stays within about 0.1 %)
 PERIODIC_ELEMENTS_PER_WAVELENGTH = 20
