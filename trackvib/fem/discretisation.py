@@ -90,7 +90,8 @@ class Rules:
 
 
 def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
-    """The paper's rules for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
+    """The paper's rules (Section 2.2.2: elements per flexural and stiffness wavelength, the
+    Courant number of Eq. 43) for speed ``v`` and wavenumber ``kappa`` (given ``Le`` or the
     largest allowed one)."""
     check_wavenumber(kappa)
     check_positive("v", v, "m/s")

@@ -67,7 +67,8 @@ class NewmarkResult:
 def integrate(model: FEModel, kappa: float, A: float, dt=None, rtol: float = 1e-5,
               max_periods: int = 2000, min_periods: int = 3, keep_periods=None,
               require_stationary: bool = True, cache_bytes: float = 3e8) -> NewmarkResult:
-    """Integrate from the quasi-static state to stationarity for
+    """Integrate the FE equations of Eqs. (35)-(42) by Newmark (Section 2.2.2) from the quasi-static
+    state to stationarity for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`.
 
     ``dt`` (if given) is rounded down to a whole number of steps per period and checked
