@@ -16,86 +16,14 @@ the same way (a ``_add_<name>`` that declares its options and a ``_run_<name>``)
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
 
-from .params import VEHICLE_KINDS, NumericalError, ParameterError
-from .presets import preset, preset_names
+from .cli_options import (EXIT_BAD_INPUT, EXIT_NUMERICAL, CLIError, _emit, _float, _one_line,
+                          _Parser, add_track_options, track_from_args)
+from .cli_montecarlo import add_montecarlo, run_montecarlo, run_store_montecarlo
+from .params import NumericalError, ParameterError
 
-__all__ = ["main", "build_parser", "track_from_args"]
-
-#: flat parameter name -> (help text, unit)
-TRACK_OPTIONS = {
-    "EI": ("bending stiffness of the beam", "N m^2"),
-    "kbar": ("mean vertical foundation stiffness", "N/m^2"),
-    "G": ("shear stiffness of the foundation", "N m/m"),
-    "m": ("beam mass per unit length", "kg/m"),
-    "zeta": ("vertical damping ratio of the foundation, Eq. (45)", "-"),
-    "beta": ("shear damping ratio of the foundation, Eq. (45)", "-"),
-    "m0": ("vehicle mass", "kg"),
-    "omega0": ("vehicle eigenfrequency, Eq. (45)", "rad/s"),
-    "zeta0": ("vehicle damping ratio, Eq. (45)", "-"),
-    "g": ("gravitational acceleration", "m/s^2"),
-}
-
-
-#: exit status for bad input (ParameterError, malformed command line)
-EXIT_BAD_INPUT = 2
-#: exit status for a numerical failure on valid input (NumericalError)
-EXIT_NUMERICAL = 3
-
-
-def _one_line(exc: Exception) -> str:
-    return " ".join(str(exc).split())
-
-
-class CLIError(Exception):
-    """Bad command-line input: reported as one line on stderr, exit status 2."""
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):            # argparse's own errors: one line, exit 2
-        raise CLIError(message)
-
-
-def _float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
-
-
-def add_track_options(p: argparse.ArgumentParser) -> None:
-    """The TRACK options shared by every sub-command."""
-    g = p.add_argument_group("TRACK (preset and overrides, SI units)")
-    g.add_argument("--preset", default="verification", metavar="NAME",
-                   help="named parameter set: " + ", ".join(preset_names())
-                   + " (default: verification)")
-    for name, (text, unit) in TRACK_OPTIONS.items():
-        g.add_argument(f"--{name}", type=_float, metavar="X", help=f"{text} [{unit}]")
-    g.add_argument("--vehicle", choices=VEHICLE_KINDS, default="sdof",
-                   help="sdof: the spring-mass vehicle of Eq. (5) (default); force: a constant "
-                        "moving force -m0 g (no suspension; --omega0 and --zeta0 unused)")
-    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-
-
-def track_from_args(args):
-    """The Track named by ``--preset`` with the given overrides and ``--vehicle`` applied."""
-    overrides = {k: getattr(args, k) for k in TRACK_OPTIONS if getattr(args, k) is not None}
-    return preset(args.preset).replace(**overrides).with_vehicle_kind(args.vehicle)
-
-
-def _emit(args, obj: dict, lines) -> None:
-    if args.json:
-        print(json.dumps(obj))
-    else:
-        for line in lines:
-            print(line)
-
+__all__ = ["main", "build_parser"]
 
 # --- vcr ---------------------------------------------------------------------------
 def _add_vcr(sub):
@@ -293,68 +221,6 @@ def _run_sigma(args):
     _emit(args, obj, lines)
 
 
-# --- montecarlo (the excess of the total sigma over first order) -----------------------------
-def _add_montecarlo(sub):
-    p = sub.add_parser("montecarlo", help="Monte Carlo excess sigma/sigma_1 - 1 of z and u(0)",
-                       description="Monte Carlo simulation of the full parametric FE model with the "
-                                   "Gaussian stiffness field (trackvib.montecarlo): the excess "
-                                   "sigma/sigma_1 - 1 of z and u(0) in % (sigma about the mean, "
-                                   "sigma_1 the exact first-order value of the discrete model), "
-                                   "with 95 % intervals over independent realisations and the "
-                                   "control-variate cascade y1^2, 2 y1 y2 "
-                                   "(trackvib.montecarlo.excess).  Progress on a terminal; the "
-                                   "chunks are checkpointed in the result cache, so an "
-                                   "interrupted run resumes.")
-    add_track_options(p)
-    p.add_argument("--v", type=_float, required=True, metavar="V", help="vehicle speed [m/s], > 0")
-    p.add_argument("--V", type=_float, required=True, metavar="VAR",
-                   help="variation coefficient sigma_k / kbar of the stiffness, > 0")
-    p.add_argument("--xc", type=_float, required=True, metavar="XC",
-                   help="correlation length of the stiffness field [m], > 0")
-    p.add_argument("--realisations", type=int, default=16, metavar="N",
-                   help="independent realisations, >= 2 (default 16)")
-    p.add_argument("--duration", type=_float, default=20.0, metavar="T",
-                   help="recorded time per realisation after the burn-in [s], > 0 (default 20)")
-    p.add_argument("--burn-in", type=_float, default=4.0, metavar="T",
-                   help="burn-in time per realisation [s], >= 0 (default 4)")
-    p.add_argument("--seed", type=int, default=2011, help="seed of the field streams (default 2011)")
-    p.add_argument("--jobs", type=int, default=1, metavar="J",
-                   help="processes (joblib; default 1)")
-    return p
-
-
-def _run_montecarlo(args):
-    from .cache import cache_dir
-    from .montecarlo.excess import excess
-    from .params import Field
-    track = track_from_args(args)
-    if args.jobs < 1:
-        raise ParameterError(f"--jobs must be >= 1, got {args.jobs}")
-    field = Field(xc=args.xc)
-    out = excess(track, args.v, field, args.V, n_real=args.realisations, duration=args.duration,
-                 burn_in=args.burn_in, seed=args.seed, n_jobs=args.jobs,
-                 cache=str(cache_dir() / "montecarlo"), progress=True,
-                 desc=f"monte carlo v = {args.v:g}, V = {args.V:g}")
-    res = out["result"]
-    pct = lambda c: [100 * c.lo, 100 * c.hi]
-    cz, cu = out["z"]["cascade"], out["u"]["cascade"]
-    obj = {"v": args.v, "V": args.V, "xc": args.xc, "realisations": res.n_real,
-           "duration": res.duration, "burn_in": res.burn_in, "seed": args.seed,
-           "excess_z": 100 * cz.value, "excess_u": 100 * cu.value, "ci_z": pct(cz), "ci_u": pct(cu),
-           "level": 0.95, "units": "%", "sigma1_z_bar": res.first_order_z / res.sigma_k,
-           "sigma1_u_bar": res.first_order_u / res.sigma_k,
-           "negative_points": res.negatives["points"]}
-    lines = [f"Monte Carlo at v = {args.v:g} m/s, V = {args.V:g}, x_c = {args.xc:g} m: "
-             f"{res.n_real} realisations x {res.duration:g} s (+ {res.burn_in:g} s burn-in)",
-             "excess sigma/sigma_1 - 1 [%] with 95 % interval:",
-             f"  z     {obj['excess_z']:+.3f}  [{obj['ci_z'][0]:+.3f}, {obj['ci_z'][1]:+.3f}]",
-             f"  u(0)  {obj['excess_u']:+.3f}  [{obj['ci_u'][0]:+.3f}, {obj['ci_u'][1]:+.3f}]"]
-    if res.negatives["points"]:
-        lines.append(f"  the Gaussian stiffness was negative at {res.negatives['points']} grid "
-                     "points (kept)")
-    _emit(args, obj, lines)
-
-
 # --- cache (the on-disk result cache) ---------------------------------------------------------
 def _add_cache(sub):
     p = sub.add_parser("cache", help="inspect or prune the result cache",
@@ -416,18 +282,7 @@ def _add_store(sub):
 
 def _run_store(args):
     if args.what == "montecarlo":
-        from .cache import cache_dir
-        from .montecarlo import stored
-        path = stored.DATA_FILE if args.out is None else args.out
-        if args.jobs < 1:
-            raise ParameterError(f"--jobs must be >= 1, got {args.jobs}")
-        data = stored.store(path, n_jobs=args.jobs, cache=str(cache_dir() / "montecarlo"))
-        summ = stored.summary(data)
-        wall = sum(e["wall"] for e in summ.values())
-        _emit(args, {"path": str(path), "V": list(summ), "wall": wall,
-                     "cpu": sum(e["cpu"] for e in summ.values())},
-              [f"wrote {path}: V = {', '.join(f'{V:g}' for V in summ)} in {wall:.0f} s"])
-        return
+        return run_store_montecarlo(args)
     from . import crosscheck
     path = crosscheck.DATA_FILE if args.out is None else args.out
     data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
@@ -442,7 +297,7 @@ COMMANDS = {
     "rms": (_add_rms, _run_rms),
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
-    "montecarlo": (_add_montecarlo, _run_montecarlo),
+    "montecarlo": (add_montecarlo, run_montecarlo),
     "cache": (_add_cache, _run_cache),
     "store": (_add_store, _run_store),
 }

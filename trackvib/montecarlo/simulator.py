@@ -119,11 +119,8 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
         processes through :func:`trackvib.sweep.sweep` (``backend="dask"``: on a Dask cluster).
         The result depends on the grouping (at round-off, through the iteration stopping
         test) but never on ``n_jobs``.
-    cascade : also integrate the second-order term :math:`y_2` of the perturbation series on
-        the same field, :math:`M\ddot y_2 + C\dot y_2 + (\bar K + K_b)y_2 = -\hat K y_1`
-        (the same Newmark recursion), and record the batch sums of :math:`y_1 y_2`
-        (``MCResult.batch_s12``), the zero-mean control variate of
-        :mod:`trackvib.montecarlo.excess`.
+    cascade : also integrate the second-order term, :math:`M\ddot y_2 + C\dot y_2 + (\bar K +
+        K_b)y_2 = -\hat K y_1`, and record the sums of :math:`y_1y_2` (``MCResult.batch_s12``).
     stream : for tests only -- a callable ``(h, n_back, R)`` returning an object with the
         methods ``window(lo, hi)`` and ``unchecked()`` of the OU stream (e.g. a deterministic
         harmonic); the result then refers to that field.
@@ -160,9 +157,8 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
                   n_rec_b=n_rec_b, chunk_batches=chunk_batches, seed=int(seed),
                   negative=negative, store_real=int(store_real) if g == 0 else 0,
                   max_iter=int(max_iter), tol=float(tol)) for g in range(n_groups)]
-    if cascade:
-        for t in tasks:
-            t["cascade"] = True
+    for t in tasks if cascade else ():
+        t["cascade"] = True
     run_kw = dict(cache=None if cache is None else str(cache), max_chunks=max_chunks,
                   stream=stream)
     if n_groups == 1 or (n_jobs == 1 and backend is None):
@@ -182,8 +178,7 @@ def simulate(track: Track, v: float, field: Field, V: float, setup: Setup, *,
     var1z, var1u = (first_order[0] * sigma_k) ** 2, (first_order[1] * sigma_k) ** 2
     s1 = np.concatenate([p["s1"] for p in parts], axis=1)[:, :, n_burn_b:]
     s2 = np.concatenate([p["s2"] for p in parts], axis=1)[:, :, n_burn_b:]
-    s12 = (np.concatenate([p["s12"] for p in parts], axis=1)[:, :, n_burn_b:] if cascade
-           else None)
+    s12 = np.concatenate([p["s12"] for p in parts], axis=1)[:, :, n_burn_b:] if cascade else None
     stz, stu = batch_ci(s1[0], s2[0], nbs), batch_ci(s1[1], s2[1], nbs)
     f1z, f1u = batch_ci(s1[2], s2[2], nbs), batch_ci(s1[3], s2[3], nbs)
     cvz = batch_ci_cv(s1[0], s2[0], s1[2], s2[2], nbs, var1z)
@@ -235,8 +230,7 @@ def _run_group(track, v, xc, V, setup, reals, nbs, n_burn_b, n_rec_b, chunk_batc
                n_burn_b=n_burn_b, n_rec_b=n_rec_b, chunk_batches=chunk_batches,
                seed=int(seed), negative=negative, store_real=int(store_real),
                max_iter=int(max_iter), tol=float(tol))
-    if cascade:
-        cfg["cascade"] = True
+    cfg |= {"cascade": True} if cascade else {}
     nrec = 6 if cascade else 4
     rows = (3 if cascade else 2) * R
     cdir = None
@@ -370,8 +364,7 @@ def _advance(mdl: ParametricModel, state, nsteps, V, sigma_k, negative, max_iter
         rec[2, :, k] = Y[R:2 * R, iz]
         rec[3, :, k] = Y[R:2 * R, iu]
         if casc:
-            rec[4, :, k] = Y[2 * R:, iz]
-            rec[5, :, k] = Y[2 * R:, iu]
+            rec[4, :, k], rec[5, :, k] = Y[2 * R:, iz], Y[2 * R:, iu]
     if not (np.all(np.isfinite(Y)) and np.all(np.isfinite(Yd))):
         raise NumericalError(f"the Monte Carlo time integration diverged (dt = {dt:.4g} s, V = {V:g}, "
                              f"negative = {negative!r}); reduce dt (raise steps_per_element), or "
