@@ -13,7 +13,8 @@ import pytest
 from trackvib import ParameterError, preset
 from trackvib.fem.periodic import first_order, harmonic_balance
 from trackvib.frf import frf
-from trackvib.psam import accurate_element_length, periodic_model
+from trackvib.fem.discretisation import accurate_element_length
+from trackvib.psam import periodic_model
 from trackvib.second_order import DEFAULT_N, coefficients
 from trackvib.spectra import sigma_bar
 from trackvib.volterra import H1, H2, H3, chain, chain_grid

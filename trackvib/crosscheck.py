@@ -30,11 +30,11 @@ import numpy as np
 
 from . import opensees as _os
 from .fem.newmark import integrate, newmark_model
-from .fem.assembly import default_domain
+from .fem.discretisation import accurate_element_length, default_domain
 from .fem.periodic import harmonic_balance
 from .params import ParameterError, Track
 from .presets import preset
-from .psam import accurate_element_length, periodic_model
+from .psam import periodic_model
 from .quasistatic import u_bar
 
 __all__ = ["CASES", "case_track", "book_side", "opensees_side", "extrapolate",

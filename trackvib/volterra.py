@@ -50,9 +50,9 @@ import math
 import numpy as np
 
 from .fastroots import roots_fast
-from .green import point_load_amplitudes
+from .green import green_function, point_load_amplitudes
 from .params import ParameterError, Track
-from .quasistatic import quasistatic_amplitudes
+from .quasistatic import quasistatic_amplitudes, u_bar
 
 __all__ = ["Waves", "quasistatic_waves", "convolve", "chain", "H1", "H2", "H3", "kernels", "step", "chain_grid", "green_waves",
            "DEGENERATE"]
@@ -311,8 +311,6 @@ def chain_grid(track: Track, v: float, kappas, dx: float, length_behind: float,
     of the point load), so by the Euler--Maclaurin formula the error is
     :math:`O(\Delta\tilde x^4)`.  Returns the lists of :math:`u_n(0)` and :math:`z_n`.
     """
-    from .green import green_function
-    from .quasistatic import u_bar
     if not (dx > 0 and length_behind > 0 and length_front > 0):
         raise ParameterError("dx, length_behind and length_front must be > 0 [m]")
     jb, jf = math.ceil(length_behind / dx), math.ceil(length_front / dx)
