@@ -184,3 +184,28 @@ def test_periodic_matches_stationary_newmark_on_table_cases(v, kappa):
     assert q["stationary"]
     assert abs(q["rms_z"] / p["rms_z"] - 1) <= 2e-3
     assert abs(q["rms_u"] / p["rms_u"] - 1) <= 2e-3
+
+
+def test_linearly_interpolated_harmonic_scales_first_order_response_by_sinc_squared():
+    """variation="linear" (the paper's nodal interpolation of k^): the piecewise-linear
+    interpolant of exp(-i kappa x) on nodes Le apart has, at wavenumber kappa, the Fourier
+    amplitude sinc^2(kappa Le / 2) (hat function = box * box); its aliases at
+    kappa + 2 pi m / Le barely excite the beam.  So H_ZK and H_UK(0) of the FE model shrink
+    by that factor, independently of the speed; exact variation is untouched."""
+    import pytest
+    from trackvib.fem.assembly import assemble, make_mesh
+    from trackvib.fem.periodic import first_order
+    from trackvib.params import ParameterError
+    track = tv.preset("verification")
+    for v, kappa, n_per in ((50.0, 0.2, 10), (100.0, 0.5, 10), (25.0, 1.0, 20)):
+        Le = 2 * np.pi / kappa / n_per
+        mesh = make_mesh(Le, 40.0, 40.0)
+        exact = first_order(assemble(track, v, mesh, "consistent"), kappa)
+        lin = first_order(assemble(track, v, mesh, "consistent", variation="linear"), kappa)
+        th = kappa * Le / 2
+        sinc2 = (np.sin(th) / th) ** 2
+        for i in (mesh.iz, mesh.iu0):
+            ratio = abs(lin[i] / exact[i])
+            assert abs(ratio - sinc2) < 0.05 * (1 - sinc2), (v, kappa, ratio, sinc2)
+    with pytest.raises(ParameterError, match="variation"):
+        assemble(track, 50.0, make_mesh(1.0, 10.0, 10.0), variation="quadratic")

@@ -126,10 +126,11 @@ def _check(v, kappa, A):
 
 
 def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, tol=1e-6,
-                   form: str = DEFAULT_FORM):
+                   form: str = DEFAULT_FORM, variation: str = "exact"):
     """Mesh for the periodic (harmonic-balance) solver: :func:`accurate_element_length`,
     domain where ū exceeds ``tol`` of its peak; ``form`` of the convective term
-    (:mod:`trackvib.fem.elements`)."""
+    (:mod:`trackvib.fem.elements`); ``variation`` of the stiffness harmonic
+    (:meth:`trackvib.fem.assembly.FEModel.gram_exponential`)."""
     r = _nm.rules(track, v, kappa)
     if Le is None:
         Le = accurate_element_length(track, v, kappa)
@@ -137,7 +138,7 @@ def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None, t
         raise ParameterError(
             f"Le = {Le:g} m violates the discretisation rules: at most {r.Le_max:.4g} m")
     xb, xf = default_domain(track, v, tol) if domain is None else domain
-    return assemble(track, v, make_mesh(Le, xb, xf), form)
+    return assemble(track, v, make_mesh(Le, xb, xf), form, variation)
 
 
 def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
@@ -154,7 +155,7 @@ def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
 
 def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str = "periodic",
                     Le=None, dt=None, domain=None, mesh: str = "accurate",
-                    form: str = DEFAULT_FORM, **kw) -> dict:
+                    form: str = DEFAULT_FORM, variation: str = "exact", **kw) -> dict:
     """rms of z - zbar and u(0) - ubar(0) [m] in the stationary state for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`, with the first-order values of the perturbation
     method for the same harmonic (:math:`|H|\\bar k A/\\sqrt2`).
@@ -164,7 +165,9 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     form, by 16 with the paper's: ``tests/test_fem_periodic.py``) and ``mesh="paper"`` the
     largest element the paper's rules allow
     (:func:`trackvib.fem.newmark.rules`).  ``form``: the weak form of the convective term,
-    :data:`DEFAULT_FORM` or the paper's ``"paper"``."""
+    :data:`DEFAULT_FORM` or the paper's ``"paper"``.  ``variation``: the harmonic integrated
+    exactly (``"exact"``) or interpolated linearly between the nodes as in the paper's code
+    (``"linear"``, :meth:`trackvib.fem.assembly.FEModel.gram_exponential`)."""
     _check(v, kappa, A)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
@@ -177,7 +180,7 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     if method == "periodic":
         if dt is not None:
             raise ParameterError("dt applies to method 'newmark' only")
-        model = periodic_model(track, v, kappa, Le, domain, form=form)
+        model = periodic_model(track, v, kappa, Le, domain, form=form, variation=variation)
         res = harmonic_balance(model, kappa, A, **kw)
         extra = {"H": res.H}
     else:
@@ -188,7 +191,7 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
             # the paper's 5 elements per flexural wavelength leave a first-order error of
             # about 2 % at v = 100 m/s (FE chapter); use the periodic solver's finer mesh
             Le = accurate_element_length(track, v, kappa)
-        model = _nm.newmark_model(track, v, kappa, Le, domain, form=form)
+        model = _nm.newmark_model(track, v, kappa, Le, domain, form=form, variation=variation)
         res = _nm.integrate(model, kappa, A, dt=dt, **kw)
         extra = {"periods": res.periods, "steps_per_period": res.steps_per_period,
                  "dt": res.dt, "stationary": res.stationary}

@@ -25,10 +25,12 @@ from ..params import ParameterError, Track, check_positive
 from ..quasistatic import quasistatic_exponents
 from .elements import element_matrices, exponential_gram, linear_gram
 
-__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "BANDWIDTH"]
+__all__ = ["Mesh", "FEModel", "make_mesh", "default_domain", "assemble", "BANDWIDTH", "VARIATIONS"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
 BANDWIDTH = 5
+#: representations of one stiffness harmonic inside the elements (:meth:`FEModel.gram_exponential`)
+VARIATIONS = ("exact", "linear")
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,7 @@ class FEModel:
     K: sp.csr_matrix
     F: np.ndarray
     form: str = "paper"
+    variation: str = "exact"
     _ref: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -150,16 +153,29 @@ class FEModel:
         return sp.csr_matrix((np.asarray(blocks).ravel(), (rows, cols)),
                              shape=(self.ndof, self.ndof))
 
-    def gram_exponential(self, kappa: float) -> sp.csr_matrix:
+    def gram_exponential(self, kappa: float, variation=None) -> sp.csr_matrix:
         """:math:`G_- = \\int N^T N e^{-i\\kappa\\tilde x}\\,d\\tilde x` over the domain (complex).
 
         For :math:`\\hat k = \\bar k A\\cos(\\kappa(\\tilde x + vt))` the stiffness variation
         of Eq. (41) is :math:`\\hat K(t) = \\bar k A\\,\\mathrm{Re}[G_- e^{-i\\kappa v t}]`.
+
+        ``variation`` (default ``self.variation``): ``"exact"`` integrates the harmonic
+        analytically (the paper: "in principle, no interpolation of the stiffness variation
+        is necessary"); ``"linear"`` interpolates it linearly between the nodes, as the
+        paper's code did ("linear shape functions are used to interpolate the stiffness
+        variation", about 10 elements per stiffness wavelength, Section 2.2.1).  The nodes
+        sit still in the moving frame, so the interpolated field is still periodic in t
+        with the excitation frequency :math:`\\kappa v` and the solvers apply unchanged.
         """
         mesh = self.mesh
+        variation = self.variation if variation is None else variation
+        if variation not in VARIATIONS:
+            raise ParameterError(f"variation must be one of {VARIATIONS}, got {variation!r}")
         if kappa * mesh.Le > math.pi:
             raise ParameterError(f"kappa * Le = {kappa * mesh.Le:.3g} > pi: the mesh cannot "
                                  f"resolve the stiffness wavelength 2 pi / kappa")
+        if variation == "linear":
+            return self.gram_linear(np.exp(-1j * kappa * mesh.x))
         g = exponential_gram(mesh.Le, kappa)
         xe = mesh.x[:-1]
         return self._element_scatter(np.exp(-1j * kappa * xe)[:, None, None] * g)
@@ -175,16 +191,21 @@ class FEModel:
         return self._element_scatter(blocks)
 
 
-def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel:
+def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper",
+             variation: str = "exact") -> FEModel:
     """Assemble M, C, K (Eqs. 40-41, mean stiffness) and the gravity load for speed v.
 
     ``form``: the weak form of the convective term (:func:`.elements.element_matrices`);
-    the solvers apply the boundary terms that belong to it from ``model.form``."""
+    the solvers apply the boundary terms that belong to it from ``model.form``.
+    ``variation``: how the solvers represent one stiffness harmonic,
+    ``"exact"`` or ``"linear"`` (:meth:`FEModel.gram_exponential`)."""
     if not (np.isfinite(v) and v >= 0):
         raise ParameterError(f"v must be >= 0 [m/s], got {v!r}")
+    if variation not in VARIATIONS:
+        raise ParameterError(f"variation must be one of {VARIATIONS}, got {variation!r}")
     Me, Ce, Ke = element_matrices(track, v, mesh.Le, form)
     ne = mesh.n_elements
-    model = FEModel(track, float(v), mesh, None, None, None, None, form)
+    model = FEModel(track, float(v), mesh, None, None, None, None, form, variation)
     M = model._element_scatter(np.broadcast_to(Me, (ne, 4, 4)))
     C = model._element_scatter(np.broadcast_to(Ce, (ne, 4, 4)))
     K = model._element_scatter(np.broadcast_to(Ke, (ne, 4, 4)))

@@ -84,7 +84,7 @@ def rules(track: Track, v: float, kappa: float, Le=None) -> Rules:
 
 
 def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None,
-                  form: str = "paper") -> FEModel:
+                  form: str = "paper", variation: str = "exact") -> FEModel:
     """Mesh + assembly obeying :func:`rules` (``Le`` checked if given; ``domain`` =
     (behind, front) lengths, default :func:`~.assembly.default_domain`)."""
     r = rules(track, v, kappa)
@@ -98,7 +98,7 @@ def newmark_model(track: Track, v: float, kappa: float, Le=None, domain=None,
     xb, xf = default_domain(track, v) if domain is None else domain
     Le = r.stiffness_wavelength / math.ceil(r.stiffness_wavelength / Le - 1e-9) \
         if Le >= r.stiffness_wavelength / 64 else Le
-    return assemble(track, v, make_mesh(Le, xb, xf), form)
+    return assemble(track, v, make_mesh(Le, xb, xf), form, variation)
 
 
 @dataclass

@@ -1,0 +1,167 @@
+r"""Computed tests of the cells of Tables 1-2 that the book does not reproduce.
+
+Three questions about the printed tables, each answered by a computation whose result is
+stored (``book/data/sensitivity.json``) because it takes minutes:
+
+* **The V = 0.01 column.** At V = 0.01 the FE result is first order, so the paper's
+  0.2-0.9 % there must come from its discretisation.  :func:`paper_rules_column` runs the
+  column with the paper's scheme (Newmark, the largest mesh its rules allow, Eq. (41) as
+  printed, the narrow-band boundaries), with the stiffness harmonic integrated exactly and
+  interpolated linearly between the nodes as the paper's code did (Section 2.2.1,
+  :meth:`trackvib.fem.assembly.FEModel.gram_exponential`).
+* **The 100 m/s rows and the speed.** :func:`rows_vs_speed` computes the near-critical
+  rows for speeds around 100 m/s; :func:`crossings` finds the speeds at which our model
+  gives the printed value of each cell (an *effective* :math:`v/v_{cr}`).
+* **The 100 m/s rows and the amplitude reading.** :func:`row_vs_amplitude` computes the
+  100 m/s errors as a function of the single-harmonic amplitude A; :func:`crossings`
+  finds the A that gives each printed cell, i.e. the amplitude reading A/V that row alone
+  would need.
+
+``python -m trackvib.sensitivity`` recomputes everything and writes the data file with the
+command, the code version and the package versions; ``tests/test_sensitivity.py``
+recomputes one point of each part and compares.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .params import Field, ParameterError, Track
+
+__all__ = ["DATA_FILE", "SPEEDS", "AMPLITUDES", "N_WAVENUMBERS", "PAPER_RULES",
+           "paper_rules_column", "rows_vs_speed", "row_vs_amplitude", "crossings",
+           "compute", "store", "load", "main"]
+
+#: where the chapter *Which parameters did the paper use?* reads the stored results
+DATA_FILE = Path(__file__).resolve().parents[1] / "book" / "data" / "sensitivity.json"
+#: speeds of the near-critical scan [m/s] (v_cr = 106.42 m/s for the verification preset)
+SPEEDS = tuple(float(x) for x in np.arange(88.0, 104.01, 0.5))
+#: single-harmonic amplitudes A of the 100 m/s scan
+AMPLITUDES = tuple(float(x) for x in np.round(np.arange(0.05, 0.901, 0.05), 2))
+#: P-SAM wavenumbers per cell in the scans (the tables use 10, checked with 20)
+N_WAVENUMBERS = 10
+#: the paper's scheme: Newmark, largest mesh of the rules, Eq. (41) as printed
+PAPER_RULES = {"exact harmonic": dict(method="newmark", mesh="paper", form="paper"),
+               "linear interpolation": dict(method="newmark", mesh="paper", form="paper",
+                                            variation="linear")}
+
+
+def paper_rules_column(track: Track, field: Field, vs, variation: str, n: int = 6):
+    """V = 0.01 errors [%] of sigma_z and sigma_u with the paper's scheme (:data:`PAPER_RULES`)
+    for the speeds ``vs``; ``variation`` is a key of :data:`PAPER_RULES`."""
+    from .psam import sigma
+    if variation not in PAPER_RULES:
+        raise ParameterError(f"variation must be one of {tuple(PAPER_RULES)}, got {variation!r}")
+    cells = [sigma(track, float(v), field, 0.01, n=n, check=False, **PAPER_RULES[variation])
+             for v in vs]
+    return [c.err_z for c in cells], [c.err_u for c in cells]
+
+
+def rows_vs_speed(track: Track, field: Field, speeds, Vs, n: int = N_WAVENUMBERS,
+                  progress: bool = False):
+    """Errors [%] of sigma_z and sigma_u (shape (len(speeds), len(Vs))) of the converged
+    P-SAM (adopted amplitude reading) at the given speeds."""
+    from .psam import sigma
+    ez = np.empty((len(speeds), len(Vs)))
+    eu = np.empty_like(ez)
+    for i, v in enumerate(speeds):
+        for j, V in enumerate(Vs):
+            c = sigma(track, float(v), field, float(V), n=n, check=False)
+            ez[i, j], eu[i, j] = c.err_z, c.err_u
+        if progress:
+            print(f"  v = {v:g} m/s done", file=sys.stderr, flush=True)
+    return ez, eu
+
+
+def row_vs_amplitude(track: Track, field: Field, v: float, amplitudes, n: int = N_WAVENUMBERS):
+    """Errors [%] of sigma_z and sigma_u at speed ``v`` for single-harmonic amplitudes A
+    (the ``"amplitude"`` convention with V = A, so A is the harmonic's amplitude)."""
+    from .psam import sigma
+    cells = [sigma(track, float(v), field, float(A), convention="amplitude", n=n, check=False)
+             for A in amplitudes]
+    return np.array([c.err_z for c in cells]), np.array([c.err_u for c in cells])
+
+
+def crossings(x, y, target) -> list[float]:
+    """All x at which the piecewise-linear curve (x, y) takes the value ``target``
+    (linear interpolation between the samples; empty if it never does)."""
+    x, y = np.asarray(x, float), np.asarray(y, float) - target
+    out = []
+    for i in range(len(x) - 1):
+        if y[i] == 0:
+            out.append(float(x[i]))
+        elif y[i] * y[i + 1] < 0:
+            out.append(float(x[i] - y[i] * (x[i + 1] - x[i]) / (y[i + 1] - y[i])))
+    if len(y) and y[-1] == 0:
+        out.append(float(x[-1]))
+    return out
+
+
+def compute(progress: bool = True) -> dict:
+    """Every stored result (minutes on one core)."""
+    from . import paper
+    from .presets import preset, preset_field
+    track, field = preset("verification"), preset_field("verification")
+    out = {"preset": "verification", "vcr": track.vcr}
+    col = {}
+    for name in PAPER_RULES:
+        if progress:
+            print(f"V = 0.01 column, paper's rules, {name}", file=sys.stderr, flush=True)
+        ez, eu = paper_rules_column(track, field, paper.TABLE_V, name)
+        col[name] = {"err_z": ez, "err_u": eu}
+    out["column_v001"] = {"speeds": list(paper.TABLE_V), "n": 6, "variants": col}
+    Vs = list(paper.TABLE_VARIATION[1:])
+    if progress:
+        print("rows against the speed", file=sys.stderr, flush=True)
+    ez, eu = rows_vs_speed(track, field, SPEEDS, Vs, progress=progress)
+    out["speed_scan"] = {"speeds": list(SPEEDS), "Vs": Vs, "n": N_WAVENUMBERS,
+                         "err_z": ez.tolist(), "err_u": eu.tolist()}
+    if progress:
+        print("100 m/s row against the amplitude", file=sys.stderr, flush=True)
+    az, au = row_vs_amplitude(track, field, 100.0, AMPLITUDES)
+    out["amplitude_scan"] = {"v": 100.0, "A": list(AMPLITUDES), "n": N_WAVENUMBERS,
+                             "err_z": az.tolist(), "err_u": au.tolist()}
+    return out
+
+
+def store(path=DATA_FILE, progress: bool = True) -> Path:
+    """Compute and write the data file, with the command and versions that made it."""
+    import scipy
+    from . import __version__
+    from .sweep import code_version
+    data = compute(progress)
+    data["meta"] = {"command": "python -m trackvib.sensitivity", "code_version": code_version(),
+                    "trackvib": __version__, "numpy": np.__version__, "scipy": scipy.__version__,
+                    "python": sys.version.split()[0]}
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=1) + "\n")
+    return path
+
+
+def load(path=DATA_FILE) -> dict:
+    """The stored results (see :func:`store`); arrays as numpy arrays."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run 'python -m trackvib.sensitivity'")
+    data = json.loads(path.read_text())
+    for part in ("speed_scan", "amplitude_scan"):
+        for k in ("err_z", "err_u"):
+            data[part][k] = np.asarray(data[part][k])
+    return data
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m trackvib.sensitivity", description=__doc__.split("\n")[0])
+    p.add_argument("--out", default=str(DATA_FILE), help="data file to write (default: %(default)s)")
+    args = p.parse_args(argv)
+    print(f"wrote {store(args.out)}")
+    return 0
+
+
+if __name__ == "__main__":                  # pragma: no cover
+    raise SystemExit(main())
