@@ -72,24 +72,34 @@ class SecondOrder:
     I3_u: float
     P_z: float
     P_u: float
+    Pm_z: float               # the three parts of P: mean shift, second harmonic, cross term
+    Pm_u: float
+    Ph_z: float
+    Ph_u: float
+    Pc_z: float
+    Pc_u: float
     mean_u2: float            # E[u_2(0)] / V^2 [m]
     ubar0: float              # u_bar(0) [m]
     n: tuple
 
     @property
     def c2_z(self):
+        """c2 of the vehicle: (I2_z + 3 I3_z) / I1_z."""
         return (self.I2_z + 3 * self.I3_z) / self.I1_z
 
     @property
     def c2_u(self):
+        """c2 of the beam at x~ = 0: (I2_u + 3 I3_u) / I1_u."""
         return (self.I2_u + 3 * self.I3_u) / self.I1_u
 
     @property
     def c2_z_psam(self):
+        """The P-SAM's coefficient for the vehicle: P_z / (2 I1_z)."""
         return self.P_z / (2 * self.I1_z)
 
     @property
     def c2_u_psam(self):
+        """The P-SAM's coefficient for the beam: P_u / (2 I1_u)."""
         return self.P_u / (2 * self.I1_u)
 
     @property
@@ -98,6 +108,7 @@ class SecondOrder:
         return self.mean_u2 / self.ubar0
 
     def as_dict(self) -> dict:
+        """The dimensionless coefficients by name (what ``sigma --order 2 --json`` prints)."""
         return {"c2_z": self.c2_z, "c2_u": self.c2_u, "c2_z_psam": self.c2_z_psam,
                 "c2_u_psam": self.c2_u_psam, "mean_shift_u": self.mean_shift_u}
 
@@ -181,8 +192,10 @@ def coefficients(track: Track, v: float, xc: float, n=DEFAULT_N) -> SecondOrder:
         out["I1_" + name] = 2 * float(np.sum(w * np.abs(h1) ** 2))
         out["I2_" + name] = 2 * float(np.sum(W * (np.abs(g2p) ** 2 + np.abs(g2n) ** 2)))
         out["I3_" + name] = 4 * float(np.sum(W * (h1[:, None] * g3.conj()).real))
-        out["P_" + name] = float(np.sum(w * (2 * np.abs(h2m) ** 2 + np.abs(h2p) ** 2
-                                             + 6 * (h1 * h3d.conj()).real)))
+        out["Pm_" + name] = 2 * float(np.sum(w * np.abs(h2m) ** 2))
+        out["Ph_" + name] = float(np.sum(w * np.abs(h2p) ** 2))
+        out["Pc_" + name] = 6 * float(np.sum(w * (h1 * h3d.conj()).real))
+        out["P_" + name] = out["Pm_" + name] + out["Ph_" + name] + out["Pc_" + name]
     mean_u2 = 2 * float(np.sum(w * u2m.real))
     return SecondOrder(v=float(v), xc=float(xc), mean_u2=mean_u2,
                        ubar0=float(u_bar(track, v, 0.0)), n=((p1, m1), (p2, m2)), **out)
