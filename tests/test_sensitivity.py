@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import trackvib as tv
-from trackvib import paper, sensitivity as sens
+from trackvib import sensitivity as sens
 
 TRACK, FIELD = tv.preset("verification"), tv.preset_field("verification")
 

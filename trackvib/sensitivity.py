@@ -156,6 +156,7 @@ def load(path=DATA_FILE) -> dict:
 
 
 def main(argv=None) -> int:
+    """Command line: ``python -m trackvib.sensitivity [--out FILE]`` (:func:`store`)."""
     p = argparse.ArgumentParser(prog="python -m trackvib.sensitivity", description=__doc__.split("\n")[0])
     p.add_argument("--out", default=str(DATA_FILE), help="data file to write (default: %(default)s)")
     args = p.parse_args(argv)
