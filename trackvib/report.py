@@ -50,11 +50,16 @@ def vcr_rows() -> list[dict]:
     return rows
 
 
-def table_rows(ez, eu) -> list[dict]:
-    """Tables 1-2 row by row: paper, ours, worst difference."""
+def table_rows(ez, eu, sens=None) -> list[dict]:
+    """Tables 1-2 row by row: paper, ours, worst difference.
+
+    ``sens``: the stored tests of :mod:`trackvib.sensitivity` (``sensitivity.load()``); when
+    given, the rows of the 100 m/s speed, the 93 m/s speed and the V = 0.01 column quote them."""
+    from . import sensitivity
     rows = []
     for num, ours_t, printed_t in ((1, np.asarray(ez), np.asarray(paper.TABLE1)),
                                    (2, np.asarray(eu), np.asarray(paper.TABLE2))):
+        key = "err_z" if num == 1 else "err_u"
         for i, v in enumerate(paper.TABLE_V):
             d = ours_t[i] - printed_t[i]
             fmt = lambda r: " / ".join(f"{x:.2f}" for x in r)
@@ -62,21 +67,46 @@ def table_rows(ez, eu) -> list[dict]:
             if v == 100.0:
                 ratio = float(np.mean(printed_t[i, 1:] / ours_t[i, 1:]))
                 why = (f"the paper's errors are {ratio:.2f} times ours at every V >= 0.1; neither the "
-                       "amplitude reading nor the candidate parameters nor the paper's mesh nor other "
+                       "amplitude reading nor the candidate parameters nor the paper's scheme nor other "
                        "damping ratios explain it")
+                if sens is not None:
+                    sp, am = sens["speed_scan"], sens["amplitude_scan"]
+                    most = float(np.max(np.min(sp[key], axis=0) / printed_t[i, 1:]))
+                    A = np.asarray(am["A"])
+                    upto = 0.0
+                    for j, V in enumerate(paper.TABLE_VARIATION[1:], start=1):
+                        if abs(float(np.interp(np.sqrt(2) * V, A, am[key])) - printed_t[i, j]) > AGREE_PP:
+                            break
+                        upto = V
+                    why += (f", nor an effective speed (for v = {sp['speeds'][0]:g}-{sp['speeds'][-1]:g} m/s our "
+                            f"errors reach at most {most:.2f} of the printed ones), nor an amplitude reading "
+                            f"for this row alone (A = sqrt(2) V fits within {AGREE_PP:g} %-point only up to "
+                            f"V = {upto:g}): unexplained, after these tests")
             elif v == 93.0:
-                why = ("the paper is offset already at V = 0.01, where its own discretisation "
-                       "error shows (our V = 0.01 errors are ~0.01 %)")
+                why = "the paper is offset already at V = 0.01, where the FE result is first order"
+                if sens is not None:
+                    col = sens["column_v001"]
+                    k = col["speeds"].index(93.0)
+                    sch = col["variants"]["exact harmonic"][key][k]
+                    lin = col["variants"]["linear interpolation"][key][k]
+                    why += (f"; the paper's scheme on our model gives {sch:+.2f} % there ({lin:+.2f} % with k^ "
+                            f"interpolated linearly) against the printed {printed_t[i, 0]:+.2f} %")
             else:
-                why = "second-order effects agree; the V = 0.01 column differs by the paper's discretisation error"
+                why = "second-order effects agree; the V = 0.01 column has a row of its own"
             rows.append(_row(f"Table {num}, v = {v:g} m/s (V = 0.01 ... 0.4, %)", fmt(printed_t[i]),
                              fmt(ours_t[i]) + f" (worst diff., V >= 0.1: {np.max(np.abs(d[1:])):.2f})",
                              verdict, why, "verification"))
         d0 = ours_t[:, 0] - printed_t[:, 0]
+        why0 = ("at V = 0.01 the FE result is first order, so the column should be zero; ours is "
+                "converged")
+        if sens is not None:
+            col = sens["column_v001"]["variants"]
+            sch = {name: " / ".join(f"{x:.2f}" for x in col[name][key]) for name in sensitivity.PAPER_RULES}
+            why0 += (f"; the paper's scheme on our model gives {sch['exact harmonic']}, with k^ "
+                     f"interpolated linearly as in the paper {sch['linear interpolation']}: "
+                     "unexplained, after these tests")
         rows.append(_row(f"Table {num}, V = 0.01 column", " / ".join(f"{x:.2f}" for x in printed_t[:, 0]),
-                         " / ".join(f"{x:.2f}" for x in ours_t[:, 0]), verdict_pp(d0),
-                         "at V = 0.01 the FE result is first order: the paper's 0.2-0.9 % is the "
-                         "discretisation error of its FE model and point loads; ours is converged",
+                         " / ".join(f"{x:.2f}" for x in ours_t[:, 0]), verdict_pp(d0), why0,
                          "which_parameters"))
     return rows
 
@@ -124,8 +154,11 @@ def claim_rows(ez, eu) -> list[dict]:
     return rows
 
 
-def spectrum_rows(track, res) -> list[dict]:
-    """Figs. 3-7: where in the wavenumber domain the FE result departs from first order."""
+def spectrum_rows(track, res, sens=None) -> list[dict]:
+    """Figs. 3-7: where in the wavenumber domain the FE result departs from first order.
+
+    ``sens``: the stored tests of :mod:`trackvib.sensitivity`; when given, the row on Fig. 3
+    quotes the V = 0.01 errors of the paper's scheme at 25 m/s."""
     from .fem.periodic import harmonic_balance
     from .psam import first_order_frf, periodic_model
     rows = []
@@ -176,8 +209,18 @@ def spectrum_rows(track, res) -> list[dict]:
                      "visible difference", f"{c.err_z:.3f} % (vehicle), {c.err_u:.3f} % (beam)",
                      "disagree" if max(abs(c.err_z), abs(c.err_u)) < 0.1 else "agree",
                      "the paper attributes it to large G - m v^2 relative to EI; with a converged mesh "
-                     "the difference vanishes, so it was discretisation error", "fem_model"))
+                     "the difference vanishes" + ("" if sens is None else _fig3_why(sens)),
+                     "which_parameters"))
     return rows
+
+
+def _fig3_why(sens) -> str:
+    col = sens["column_v001"]
+    i = col["speeds"].index(25.0)
+    ex, li = col["variants"]["exact harmonic"], col["variants"]["linear interpolation"]
+    return (f"; the paper's scheme gives {ex['err_z'][i]:+.2f} % (vehicle), and with k^ interpolated "
+            f"linearly {li['err_z'][i]:+.2f} %, against the printed {paper.TABLE1[i][0]:+.2f} %: "
+            "unexplained, after these tests")
 
 
 def quasistatic_rows(track) -> list[dict]:
@@ -193,7 +236,7 @@ def quasistatic_rows(track) -> list[dict]:
         errs.append(abs(fe / float(u_bar(track, v, 0.0)) - 1))
     worst = max(errs)
     return [_row("Section 4: the quasi-static displacement is computed accurately by either method",
-                 "accurate", f"FE u_bar(0) vs Eq. (9) at the five speeds: at most {100 * worst:.4f} %",
+                 "accurate", f"FE u_bar(0) vs Eq. (9) at the five speeds, on the P-SAM's mesh: at most {100 * worst:.4f} %",
                  "agree" if worst < 5e-4 else "disagree", "", "fem_model")]
 
 

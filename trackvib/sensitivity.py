@@ -7,7 +7,7 @@ stored (``book/data/sensitivity.json``) because it takes minutes:
   0.2-0.9 % there must come from its discretisation.  :func:`paper_rules_column` runs the
   column with the paper's scheme (Newmark, the largest mesh its rules allow, Eq. (41) as
   printed, the narrow-band boundaries), with the stiffness harmonic integrated exactly and
-  interpolated linearly between the nodes as the paper's code did (Section 2.2.1,
+  interpolated linearly between the nodes as the paper's code did (Section 2.2.2,
   :meth:`trackvib.fem.assembly.FEModel.gram_exponential`).
 * **The 100 m/s rows and the speed.** :func:`rows_vs_speed` computes the near-critical
   rows for speeds around 100 m/s; :func:`crossings` finds the speeds at which our model

@@ -178,7 +178,7 @@ class FEModel:
         analytically (the paper: "in principle, no interpolation of the stiffness variation
         is necessary"); ``"linear"`` interpolates it linearly between the nodes, as the
         paper's code did ("linear shape functions are used to interpolate the stiffness
-        variation", about 10 elements per stiffness wavelength, Section 2.2.1).  The nodes
+        variation", about 10 elements per stiffness wavelength, Section 2.2.2).  The nodes
         sit still in the moving frame, so the interpolated field is still periodic in t
         with the excitation frequency :math:`\\kappa v` and the solvers apply unchanged.
         """
