@@ -281,13 +281,14 @@ def _run_sigma(args):
         from .second_order import coefficients
         res = [coefficients(track, v, args.xc).as_dict() for v in args.v]
         keys = ("c2_z", "c2_u", "c2_z_psam", "c2_u_psam", "mean_shift_u")
-        for k in keys:
-            obj[k] = [float(r[k]) for r in res]
+        for k in keys:                  # None: undefined (the moving force has no vehicle response)
+            obj[k] = [None if r[k] is None else float(r[k]) for r in res]
         obj["order"] = 2
         lines.append("second order (sigma/sigma_1 - 1 = c2 V^2; P-SAM: harmonic sqrt(2) V kbar; "
                      "mean shift E[u_2]/(V^2 u_bar(0)))")
         lines.append(f"{'v [m/s]':<10}" + "".join(f"{k:>14}" for k in keys))
-        lines += [f"{v:<10g}" + "".join(f"{r[k]:>14.6f}" for k in keys)
+        lines += [f"{v:<10g}" + "".join(f"{'n/a':>14}" if r[k] is None else f"{r[k]:>14.6f}"
+                                        for k in keys)
                   for v, r in zip(args.v, res)]
     _emit(args, obj, lines)
 
@@ -331,6 +332,28 @@ def _run_cache(args):
     _emit(args, obj, lines)
 
 
+# --- store (long computations whose results the book reads) ---------------------------
+def _add_store(sub):
+    p = sub.add_parser("store", help="run a long study once and store its results for the book",
+                       description="opensees: the fixed-frame OpenSees cross-check of the moving "
+                                   "force (convergence study and every case, with the book's "
+                                   "periodic and Newmark values and wall times), written to "
+                                   "book/data/opensees_cases.json (tens of minutes; needs "
+                                   "openseespy and the system BLAS/LAPACK).")
+    p.add_argument("what", choices=("opensees",), help="which study")
+    p.add_argument("--out", metavar="PATH", help="output file (default: the book's data file)")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    return p
+
+
+def _run_store(args):
+    from . import crosscheck
+    path = crosscheck.DATA_FILE if args.out is None else args.out
+    data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
+    _emit(args, {"path": str(path), "cases": len(data["cases"]), "wall": data["total_wall"]},
+          [f"wrote {path}: {len(data['cases'])} cases in {data['total_wall']:.0f} s"])
+
+
 COMMANDS = {
     "vcr": (_add_vcr, _run_vcr),
     "quasistatic": (_add_quasistatic, _run_quasistatic),
@@ -338,6 +361,7 @@ COMMANDS = {
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
     "cache": (_add_cache, _run_cache),
+    "store": (_add_store, _run_store),
 }
 
 
@@ -349,6 +373,7 @@ EXAMPLES = """examples:
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
   python -m trackvib cache info
+  python -m trackvib store opensees
 
 Each computing command takes the TRACK options (--preset NAME and overrides such as --EI,
 --kbar); COMMAND --help lists them.
