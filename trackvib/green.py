@@ -53,7 +53,7 @@ def evaluate_waves(lam, U, x, deriv: int = 0) -> np.ndarray:
     continuity for deriv < 3).
 
     ``lam`` and ``U`` have shape S + (4,), ``x`` any shape X; the result has shape S + X.
-    Only decaying exponentials are evaluated, so no overflow occurs for large |x|.
+    Only decaying exponentials are evaluated, so no overflow occurs for large ``|x|``.
     """
     lam = np.asarray(lam, dtype=complex)
     U = np.asarray(U, dtype=complex)
@@ -75,7 +75,8 @@ def green_exponents(track: Track, v, omega=0.0) -> np.ndarray:
 
 
 def green_function(track: Track, v, omega, x) -> np.ndarray:
-    """Displacement amplitude at ``x`` for the unit load :math:`e^{-i\\omega t}\\delta(\\tilde x)`.
+    """Displacement amplitude at ``x`` for the unit load :math:`e^{-i\\omega t}\\delta(\\tilde x)`
+    (Eqs. 21-22; at :math:`\\omega = 0` the amplitudes solve Eq. 11).
 
     Shape ``broadcast(v, omega).shape + x.shape``; complex.
     """
