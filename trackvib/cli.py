@@ -16,86 +16,14 @@ the same way (a ``_add_<name>`` that declares its options and a ``_run_<name>``)
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
 
-from .params import VEHICLE_KINDS, NumericalError, ParameterError
-from .presets import preset, preset_names
+from .cli_options import (EXIT_BAD_INPUT, EXIT_NUMERICAL, CLIError, _emit, _float, _one_line,
+                          _Parser, add_track_options, track_from_args)
+from .cli_montecarlo import add_montecarlo, run_montecarlo, run_store_montecarlo
+from .params import NumericalError, ParameterError
 
-__all__ = ["main", "build_parser", "track_from_args"]
-
-#: flat parameter name -> (help text, unit)
-TRACK_OPTIONS = {
-    "EI": ("bending stiffness of the beam", "N m^2"),
-    "kbar": ("mean vertical foundation stiffness", "N/m^2"),
-    "G": ("shear stiffness of the foundation", "N m/m"),
-    "m": ("beam mass per unit length", "kg/m"),
-    "zeta": ("vertical damping ratio of the foundation, Eq. (45)", "-"),
-    "beta": ("shear damping ratio of the foundation, Eq. (45)", "-"),
-    "m0": ("vehicle mass", "kg"),
-    "omega0": ("vehicle eigenfrequency, Eq. (45)", "rad/s"),
-    "zeta0": ("vehicle damping ratio, Eq. (45)", "-"),
-    "g": ("gravitational acceleration", "m/s^2"),
-}
-
-
-#: exit status for bad input (ParameterError, malformed command line)
-EXIT_BAD_INPUT = 2
-#: exit status for a numerical failure on valid input (NumericalError)
-EXIT_NUMERICAL = 3
-
-
-def _one_line(exc: Exception) -> str:
-    return " ".join(str(exc).split())
-
-
-class CLIError(Exception):
-    """Bad command-line input: reported as one line on stderr, exit status 2."""
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):            # argparse's own errors: one line, exit 2
-        raise CLIError(message)
-
-
-def _float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
-
-
-def add_track_options(p: argparse.ArgumentParser) -> None:
-    """The TRACK options shared by every sub-command."""
-    g = p.add_argument_group("TRACK (preset and overrides, SI units)")
-    g.add_argument("--preset", default="verification", metavar="NAME",
-                   help="named parameter set: " + ", ".join(preset_names())
-                   + " (default: verification)")
-    for name, (text, unit) in TRACK_OPTIONS.items():
-        g.add_argument(f"--{name}", type=_float, metavar="X", help=f"{text} [{unit}]")
-    g.add_argument("--vehicle", choices=VEHICLE_KINDS, default="sdof",
-                   help="sdof: the spring-mass vehicle of Eq. (5) (default); force: a constant "
-                        "moving force -m0 g (no suspension; --omega0 and --zeta0 unused)")
-    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-
-
-def track_from_args(args):
-    """The Track named by ``--preset`` with the given overrides and ``--vehicle`` applied."""
-    overrides = {k: getattr(args, k) for k in TRACK_OPTIONS if getattr(args, k) is not None}
-    return preset(args.preset).replace(**overrides).with_vehicle_kind(args.vehicle)
-
-
-def _emit(args, obj: dict, lines) -> None:
-    if args.json:
-        print(json.dumps(obj))
-    else:
-        for line in lines:
-            print(line)
-
+__all__ = ["main", "build_parser"]
 
 # --- vcr ---------------------------------------------------------------------------
 def _add_vcr(sub):
@@ -339,14 +267,22 @@ def _add_store(sub):
                                    "force (convergence study and every case, with the book's "
                                    "periodic and Newmark values and wall times), written to "
                                    "book/data/opensees_cases.json (tens of minutes; needs "
-                                   "openseespy and the system BLAS/LAPACK).")
-    p.add_argument("what", choices=("opensees",), help="which study")
+                                   "openseespy and the system BLAS/LAPACK).  montecarlo: the Monte "
+                                   "Carlo excess of the total sigma over first order at v = 50 m/s, "
+                                   "V = 0.1, 0.2, 0.3 (trackvib.montecarlo.stored), written to "
+                                   "trackvib/data/montecarlo_excess.npz (a few minutes on 2 cores; "
+                                   "resumable through the result cache).")
+    p.add_argument("what", choices=("opensees", "montecarlo"), help="which study")
+    p.add_argument("--jobs", type=int, default=2, metavar="J",
+                   help="montecarlo: processes (default 2)")
     p.add_argument("--out", metavar="PATH", help="output file (default: the book's data file)")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     return p
 
 
 def _run_store(args):
+    if args.what == "montecarlo":
+        return run_store_montecarlo(args)
     from . import crosscheck
     path = crosscheck.DATA_FILE if args.out is None else args.out
     data = crosscheck.store(path, progress=lambda m: print(m, file=sys.stderr, flush=True))
@@ -361,6 +297,7 @@ COMMANDS = {
     "rms": (_add_rms, _run_rms),
     "table": (_add_table, _run_table),
     "sigma": (_add_sigma, _run_sigma),
+    "montecarlo": (add_montecarlo, run_montecarlo),
     "cache": (_add_cache, _run_cache),
     "store": (_add_store, _run_store),
 }
@@ -373,8 +310,10 @@ EXAMPLES = """examples:
   python -m trackvib sigma --v 50 93 --xc 5 --order 2 --json
   python -m trackvib rms --v 50 --kappa 0.2 --amplitude 0.3 --json
   python -m trackvib table 1 --json
+  python -m trackvib montecarlo --v 50 --V 0.1 --xc 5 --realisations 16 --json
   python -m trackvib cache info
   python -m trackvib store opensees
+  python -m trackvib store montecarlo
 
 Each computing command takes the TRACK options (--preset NAME and overrides such as --EI,
 --kbar); COMMAND --help lists them.

@@ -13,8 +13,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import montecarlo as mc
 from .cache import cache_dir
+from .fem.discretisation import METHODS
+from .fem.elements import FORMS
+from .paper import TABLE_V, TABLE_VARIATION
 from .params import Field, ParameterError, Track, check_choice, check_integer
+from .presets import preset, preset_field
+from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM, sigma
 from .sweep import sweep
 
 __all__ = ["cache_dir", "table_cell", "table_grid", "montecarlo_verification", "MC_DURATION"]
@@ -24,7 +30,6 @@ def table_cell(track: Track, field: Field, v: float, V: float, convention: str, 
                method: str, check: bool = True, form: str | None = None):
     """One cell of Tables 1-2: :func:`trackvib.psam.sigma` (module-level, so it can be
     sent to worker processes and cached)."""
-    from .psam import DEFAULT_FORM, sigma
     return sigma(track, v, field, V, convention, n, method, check=check,
                  form=DEFAULT_FORM if form is None else form)
 
@@ -37,11 +42,11 @@ def table_grid(track: Track, field: Field, vs=None, Vs=None, convention: str | N
     ``form``: weak form of the FE convective term (default
     :data:`trackvib.psam.DEFAULT_FORM`).
 
-    Returns ``(err_z, err_u, results)`` exactly as :func:`trackvib.psam.sigma_grid`, whose
-    cells it computes in parallel and caches.
+    Returns ``(err_z, err_u, results)``: the relative errors [%] of sigma_z (Table 1) and
+    sigma_u (Table 2) for speeds ``vs`` (rows, default the paper's) and variation
+    coefficients ``Vs`` (columns), and ``results[i][j]`` the :class:`~trackvib.psam.SigmaResult`
+    of each cell (:func:`table_cell`, computed in parallel and cached).
     """
-    from .paper import TABLE_V, TABLE_VARIATION
-    from .psam import ADOPTED_CONVENTION, CONVENTIONS, DEFAULT_FORM, FORMS, METHODS
     convention = check_choice("convention", ADOPTED_CONVENTION if convention is None else convention,
                               CONVENTIONS)
     form = check_choice("form", DEFAULT_FORM if form is None else form, FORMS)
@@ -69,8 +74,6 @@ def montecarlo_verification(V: float, progress: bool = True, cache=True):
     4 s burn-in, 2 s batches, the Gaussian field kept where it dips below zero
     (``negative="allow"``, counted).  Chunks are checkpointed in the shared cache, so the
     second chapter that asks only reads them."""
-    from . import montecarlo as mc
-    from .presets import preset, preset_field
     if V not in MC_DURATION:
         raise ParameterError(f"V must be one of {sorted(MC_DURATION)} for the shared Monte Carlo run, got {V!r}")
     track, field = preset("verification"), preset_field("verification")
