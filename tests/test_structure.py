@@ -25,7 +25,7 @@ LAYERS = [
     ("perturbation method", ["field", "frf", "spectra", "study", "volterra", "second_order",
                              "validity"]),
     ("finite elements", ["fem"]),
-    ("P-SAM and Monte Carlo", ["psam", "montecarlo", "opensees", "crosscheck"]),
+    ("P-SAM and Monte Carlo", ["psam", "montecarlo", "opensees", "crosscheck", "sensitivity"]),
     ("shared results and report", ["results", "report", "plots"]),
     ("command line", ["cli_options", "cli_montecarlo", "cli", "__main__"]),
 ]

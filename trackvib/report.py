@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import paper
+from . import paper, sensitivity
 from .fem.discretisation import accurate_element_length
 from .fem.periodic import harmonic_balance, quasi_static
 from .presets import preset
@@ -59,7 +59,6 @@ def table_rows(ez, eu, sens=None) -> list[dict]:
 
     ``sens``: the stored tests of :mod:`trackvib.sensitivity` (``sensitivity.load()``); when
     given, the rows of the 100 m/s speed, the 93 m/s speed and the V = 0.01 column quote them."""
-    from . import sensitivity
     rows = []
     for num, ours_t, printed_t in ((1, np.asarray(ez), np.asarray(paper.TABLE1)),
                                    (2, np.asarray(eu), np.asarray(paper.TABLE2))):
@@ -163,8 +162,6 @@ def spectrum_rows(track, res, sens=None) -> list[dict]:
 
     ``sens``: the stored tests of :mod:`trackvib.sensitivity`; when given, the row on Fig. 3
     quotes the V = 0.01 errors of the paper's scheme at 25 m/s."""
-    from .fem.periodic import harmonic_balance
-    from .psam import first_order_frf, periodic_model
     rows = []
     j02 = paper.TABLE_VARIATION.index(0.20)
     k_lo, k_hi, A = 0.05, 2.0, 0.40
