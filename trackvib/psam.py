@@ -100,11 +100,12 @@ def _check(v, kappa, A):
 
 
 def periodic_model(track: Track, v: float, kappa: float, Le=None, domain=None,
-                   tol=PERIODIC_DOMAIN_TOL, form: str = DEFAULT_FORM):
+                   tol=PERIODIC_DOMAIN_TOL, form: str = DEFAULT_FORM, variation: str = "exact"):
     """Mesh (:func:`~trackvib.fem.discretisation.periodic_mesh`) and assembly for the
     periodic (harmonic-balance) solver; ``form`` of the convective term
-    (:mod:`trackvib.fem.elements`)."""
-    return assemble(track, v, periodic_mesh(track, v, kappa, Le, domain, tol), form)
+    (:mod:`trackvib.fem.elements`); ``variation`` of the stiffness harmonic
+    (:meth:`trackvib.fem.assembly.FEModel.gram_exponential`)."""
+    return assemble(track, v, periodic_mesh(track, v, kappa, Le, domain, tol), form, variation)
 
 
 def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
@@ -123,7 +124,7 @@ def first_order_mesh_error(track: Track, v: float, kappa: float, Le: float,
 
 def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str = "periodic",
                     Le=None, dt=None, domain=None, mesh: str = "accurate",
-                    form: str = DEFAULT_FORM, **kw) -> dict:
+                    form: str = DEFAULT_FORM, variation: str = "exact", **kw) -> dict:
     """One harmonic of the P-SAM (Section 2.2.2): rms of z - zbar and u(0) - ubar(0) [m] in the stationary state for
     :math:`k = \\bar k(1 + A\\cos\\kappa x)`, with the first-order values of the perturbation
     method for the same harmonic (:math:`|H|\\bar k A/\\sqrt2`).
@@ -132,7 +133,9 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     :func:`~trackvib.fem.discretisation.element_length` of ``mesh`` (``"accurate"``,
     ``"fine"``, ``"paper"``) for both methods, and without ``domain``
     :func:`~trackvib.fem.discretisation.solver_domain` of the method.  ``form``: the weak
-    form of the convective term, :data:`DEFAULT_FORM` or the paper's ``"paper"``."""
+    form of the convective term, :data:`DEFAULT_FORM` or the paper's ``"paper"``.  ``variation``:
+    the harmonic integrated exactly (``"exact"``) or interpolated linearly between the nodes as
+    in the paper's code (``"linear"``, :meth:`trackvib.fem.assembly.FEModel.gram_exponential`)."""
     _check(v, kappa, A)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
@@ -145,11 +148,11 @@ def single_harmonic(track: Track, v: float, kappa: float, A: float, method: str 
     if method == "periodic":
         if dt is not None:
             raise ParameterError("dt applies to method 'newmark' only")
-        model = periodic_model(track, v, kappa, Le, domain, form=form)
+        model = periodic_model(track, v, kappa, Le, domain, form=form, variation=variation)
         res = harmonic_balance(model, kappa, A, **kw)
         extra = {"H": res.H}
     else:
-        model = newmark_model(track, v, kappa, Le, domain, form=form)
+        model = newmark_model(track, v, kappa, Le, domain, form=form, variation=variation)
         res = integrate(model, kappa, A, dt=dt, **kw)
         extra = {"periods": res.periods, "steps_per_period": res.steps_per_period,
                  "dt": res.dt, "stationary": res.stationary}

@@ -32,7 +32,7 @@ from .boundary import dynamic_stiffness, localised_boundary
 from .elements import element_matrices, exponential_gram, linear_gram
 
 __all__ = ["Mesh", "FEModel", "make_mesh", "assemble", "vehicle_row", "VehicleRow",
-           "BANDWIDTH", "to_banded",
+           "BANDWIDTH", "to_banded", "VARIATIONS",
            "pencil_eigenvalues", "MAX_DENSE_DOFS"]
 
 #: half-bandwidth of the assembled matrices with the vehicle DOF after the contact node
@@ -40,6 +40,8 @@ BANDWIDTH = 5
 #: largest model :func:`pencil_eigenvalues` hands to the dense generalised eigensolver
 #: (a 2n x 2n pencil)
 MAX_DENSE_DOFS = 2000
+#: representations of one stiffness harmonic inside the elements (:meth:`FEModel.gram_exponential`)
+VARIATIONS = ("exact", "linear")
 
 
 def to_banded(A, kl: int = BANDWIDTH, ku: int = BANDWIDTH, extra: int = 0) -> np.ndarray:
@@ -139,6 +141,7 @@ class FEModel:
     K: sp.csr_matrix
     F: np.ndarray
     form: str = "paper"
+    variation: str = "exact"
     _ref: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -185,16 +188,29 @@ class FEModel:
         return sp.csr_matrix((np.asarray(blocks).ravel(), (rows, cols)),
                              shape=(self.ndof, self.ndof))
 
-    def gram_exponential(self, kappa: float) -> sp.csr_matrix:
+    def gram_exponential(self, kappa: float, variation=None) -> sp.csr_matrix:
         """:math:`G_- = \\int N^T N e^{-i\\kappa\\tilde x}\\,d\\tilde x` over the domain (complex).
 
         For :math:`\\hat k = \\bar k A\\cos(\\kappa(\\tilde x + vt))` the stiffness variation
         of Eq. (41) is :math:`\\hat K(t) = \\bar k A\\,\\mathrm{Re}[G_- e^{-i\\kappa v t}]`.
+
+        ``variation`` (default ``self.variation``): ``"exact"`` integrates the harmonic
+        analytically (the paper: "in principle, no interpolation of the stiffness variation
+        is necessary"); ``"linear"`` interpolates it linearly between the nodes, as the
+        paper's code did ("linear shape functions are used to interpolate the stiffness
+        variation", about 10 elements per stiffness wavelength, Section 2.2.2).  The nodes
+        sit still in the moving frame, so the interpolated field is still periodic in t
+        with the excitation frequency :math:`\\kappa v` and the solvers apply unchanged.
         """
         mesh = self.mesh
+        variation = self.variation if variation is None else variation
+        if variation not in VARIATIONS:
+            raise ParameterError(f"variation must be one of {VARIATIONS}, got {variation!r}")
         if kappa * mesh.Le > math.pi:
             raise ParameterError(f"kappa * Le = {kappa * mesh.Le:.3g} > pi: the mesh cannot "
                                  f"resolve the stiffness wavelength 2 pi / kappa")
+        if variation == "linear":
+            return self.gram_linear(np.exp(-1j * kappa * mesh.x))
         g = exponential_gram(mesh.Le, kappa)
         xe = mesh.x[:-1]
         return self._element_scatter(np.exp(-1j * kappa * xe)[:, None, None] * g)
@@ -261,15 +277,20 @@ def pencil_eigenvalues(M, C, K, max_dofs: int = MAX_DENSE_DOFS) -> np.ndarray:
     return ev[np.isfinite(ev)]
 
 
-def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper") -> FEModel:
+def assemble(track: Track, v: float, mesh: Mesh, form: str = "paper",
+             variation: str = "exact") -> FEModel:
     """Assemble M, C, K (Eqs. 40-41, mean stiffness) and the gravity load for speed v.
 
     ``form``: the weak form of the convective term (:func:`.elements.element_matrices`);
-    the solvers apply the boundary terms that belong to it from ``model.form``."""
+    the solvers apply the boundary terms that belong to it from ``model.form``.
+    ``variation``: how the solvers represent one stiffness harmonic,
+    ``"exact"`` or ``"linear"`` (:meth:`FEModel.gram_exponential`)."""
     check_nonnegative("v", v, "m/s")
+    if variation not in VARIATIONS:
+        raise ParameterError(f"variation must be one of {VARIATIONS}, got {variation!r}")
     Me, Ce, Ke = element_matrices(track, v, mesh.Le, form)
     ne = mesh.n_elements
-    model = FEModel(track, float(v), mesh, None, None, None, None, form)
+    model = FEModel(track, float(v), mesh, None, None, None, None, form, variation)
     M = model._element_scatter(np.broadcast_to(Me, (ne, 4, 4)))
     C = model._element_scatter(np.broadcast_to(Ce, (ne, 4, 4)))
     K = model._element_scatter(np.broadcast_to(Ke, (ne, 4, 4)))

@@ -37,11 +37,11 @@ class StationarityError(NumericalError):
 
 
 def newmark_model(track, v: float, kappa: float, Le=None, domain=None,
-                  form: str = "paper") -> FEModel:
+                  form: str = "paper", variation: str = "exact") -> FEModel:
     """Mesh (:func:`~.discretisation.newmark_mesh`: the rules, ``Le`` checked if given;
     ``domain`` = (behind, front) lengths, default :func:`~.discretisation.default_domain`)
-    and assembly."""
-    return assemble(track, v, newmark_mesh(track, v, kappa, Le, domain), form)
+    and assembly; ``variation`` of the stiffness harmonic (:func:`~.assembly.assemble`)."""
+    return assemble(track, v, newmark_mesh(track, v, kappa, Le, domain), form, variation)
 
 
 @dataclass
