@@ -31,3 +31,22 @@ def test_ruff_config_is_active():
     res = subprocess.run(_ruff() + ["check", "--no-cache", "--stdin-filename", "trackvib/probe.py", "-"],
                          cwd=ROOT, input=bad, capture_output=True, text=True, timeout=60)
     assert res.returncode == 1 and "F401" in res.stdout and "D100" in res.stdout
+
+
+def test_docstrings_hold_no_control_characters():
+    """A TeX macro in a non-raw docstring (``"\\bar k"``) turns into a control character (here a
+    backspace) that MathJax cannot typeset in the API reference; ruff does not flag it, as ``\\b``
+    is a valid escape."""
+    import ast
+    from pathlib import Path
+
+    bad = []
+    for path in sorted((Path(__file__).resolve().parents[1] / "trackvib").rglob("*.py")):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+                doc = ast.get_docstring(node, clean=False) or ""
+                ctrl = sorted({repr(c) for c in doc if ord(c) < 32 and c not in "\n\t"})
+                if ctrl:
+                    bad.append(f"{path.name}:{getattr(node, 'lineno', 1)} {ctrl}")
+    assert not bad, f"docstrings with control characters (make them raw strings r\"\"\"...\"\"\"): {bad}"

@@ -98,7 +98,7 @@ def _horner(c, K):
 
 
 def scaled_monic(track: Track, c):
-    """``(s, mon)``: the scale :math:`s = (\bar k/EI)^{1/4}` and the monic coefficients of P
+    r"""``(s, mon)``: the scale :math:`s = (\bar k/EI)^{1/4}` and the monic coefficients of P
     in :math:`q = K/s` (rows of ``c`` from :func:`operator_coefficients`, shape (N, 5)),
     which are of order one."""
     s = (track.kbar / track.EI) ** 0.25
