@@ -185,3 +185,13 @@ def test_dask_backend_on_local_cluster(tmp_path):
                        cache=tmp_path / "c")
     assert out == [critical_velocity(t["track"]) for t in tasks]
     assert len(cache.entries(tmp_path / "c")) == 3
+
+
+def test_json_store_roundtrip_and_missing_file_names_the_command(tmp_path):
+    from trackvib.sweep import read_json, write_json_atomic
+    path = tmp_path / "sub" / "data.json"
+    write_json_atomic(path, {"a": [1.5, 2], "b": "x"})
+    assert read_json(path, "make it") == {"a": [1.5, 2], "b": "x"}
+    assert [p.name for p in path.parent.iterdir()] == ["data.json"]      # no temporary left behind
+    with pytest.raises(FileNotFoundError, match="python -m trackvib store opensees"):
+        read_json(tmp_path / "missing.json", "python -m trackvib store opensees")

@@ -19,7 +19,6 @@ everything and writes the JSON file the chapter reads.
 """
 from __future__ import annotations
 
-import json
 import math
 import platform
 import time
@@ -36,6 +35,7 @@ from .params import ParameterError, Track
 from .presets import preset
 from .psam import periodic_model
 from .quasistatic import u_bar
+from .sweep import read_json, write_json_atomic
 
 __all__ = ["CASES", "case_track", "book_side", "opensees_side", "extrapolate",
            "convergence_study", "store", "load", "DATA_FILE", "BASE_DX", "STEPS_PER_ELEMENT",
@@ -248,16 +248,10 @@ def store(path=DATA_FILE, cases=None, progress=print) -> dict:
                               travel_time=TRAVEL_TIME, end_length=END_LENGTH, shear_G=SHEAR_G),
                 orders=orders, convergence=study, cases=rows,
                 total_wall=time.perf_counter() - t0)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=1) + "\n")
+    write_json_atomic(path, data)
     return data
 
 
 def load(path=DATA_FILE) -> dict:
     """The stored results (:func:`store`)."""
-    path = Path(path)
-    if not path.is_file():
-        raise ParameterError(f"no stored OpenSees results at {path}; run "
-                             f"'python -m trackvib store opensees'")
-    return json.loads(path.read_text())
+    return read_json(path, "python -m trackvib store opensees")

@@ -24,13 +24,13 @@ recomputes one point of each part and compares.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from .params import Field, ParameterError, Track
+from .sweep import read_json, write_json_atomic
 
 __all__ = ["DATA_FILE", "SPEEDS", "AMPLITUDES", "N_WAVENUMBERS", "PAPER_RULES",
            "paper_rules_column", "rows_vs_speed", "row_vs_amplitude", "crossings",
@@ -137,18 +137,12 @@ def store(path=DATA_FILE, progress: bool = True) -> Path:
     data["meta"] = {"command": "python -m trackvib.sensitivity", "code_version": code_version(),
                     "trackvib": __version__, "numpy": np.__version__, "scipy": scipy.__version__,
                     "python": sys.version.split()[0]}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=1) + "\n")
-    return path
+    return write_json_atomic(path, data)
 
 
 def load(path=DATA_FILE) -> dict:
     """The stored results (see :func:`store`); arrays as numpy arrays."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path} is missing: run 'python -m trackvib.sensitivity'")
-    data = json.loads(path.read_text())
+    data = read_json(path, "python -m trackvib.sensitivity")
     for part in ("speed_scan", "amplitude_scan"):
         for k in ("err_z", "err_u"):
             data[part][k] = np.asarray(data[part][k])

@@ -22,6 +22,7 @@ writes them.
 """
 from __future__ import annotations
 
+import json
 import os
 import pickle
 import sys
@@ -98,6 +99,32 @@ def write_atomic(path: Path, obj) -> None:
     with os.fdopen(fd, "wb") as fh:
         pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
     os.replace(tmp, path)
+
+
+def write_json_atomic(path, data: dict) -> Path:
+    """Write ``data`` as JSON to ``path`` (parents created) through a temporary file and an
+    atomic rename: the stored results the book reads are never half-written."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(json.dumps(data, indent=1) + "\n")
+    os.replace(tmp, path)
+    return path
+
+
+def read_json(path, command: str) -> dict:
+    """Read stored results written by :func:`write_json_atomic`.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist; the message names the ``command`` that makes it.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no stored results at {path}: run '{command}'")
+    return json.loads(path.read_text())
 
 
 def _call(index, func, task):

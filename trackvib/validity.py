@@ -15,7 +15,6 @@ with the code and package versions (``python -m trackvib.validity``).
 """
 from __future__ import annotations
 
-import json
 import platform
 import sys
 import time
@@ -26,6 +25,7 @@ import numpy as np
 from .params import ParameterError
 from .presets import preset
 from .second_order import DEFAULT_N, coefficients
+from .sweep import read_json, write_json_atomic
 
 __all__ = ["v_max", "map_tracks", "validity_map", "store", "load", "DATA_FILE", "RATIOS", "XC",
            "ETA"]
@@ -89,15 +89,13 @@ def store(path=DATA_FILE, progress: bool = True) -> dict:
     data["made_by"] = {"command": "python -m trackvib.validity", "trackvib": __version__,
                        "numpy": np.__version__, "scipy": scipy.__version__,
                        "python": platform.python_version()}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=1) + "\n")
+    write_json_atomic(path, data)
     return data
 
 
 def load(path=DATA_FILE) -> dict:
     """The stored map, with numpy arrays for the numbers."""
-    data = json.loads(Path(path).read_text())
+    data = read_json(path, "python -m trackvib.validity")
     for k in ("v", "c2_z", "c2_u", "ratios"):
         data[k] = np.asarray(data[k])
     return data
