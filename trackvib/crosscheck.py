@@ -175,7 +175,8 @@ def extrapolate(coarse: dict, half_dt: dict, half_both: dict, orders: dict) -> d
     \Delta t/2)` and :math:`E_{22} = E(\Delta x/2, \Delta t/2)`, for errors :math:`E = U +
     a\,\Delta x^p + b\,\Delta t^q` (``orders[quantity] = (p, q)``): :math:`b\Delta t^q =
     (E_{11} - E_{12})/(1 - 2^{-q})`, :math:`a\Delta x^p = (E_{12} - E_{22})/(1 - 2^{-p})`
-    and :math:`U = E_{22} - a(\Delta x/2)^p - b(\Delta t/2)^q`.
+    and :math:`U = E_{22} - a(\Delta x/2)^p - b(\Delta t/2)^q`. An order ``None`` means
+    :math:`p \to \infty` (or :math:`q`): that correction is zero.
 
     Parameters
     ----------
@@ -183,23 +184,30 @@ def extrapolate(coarse: dict, half_dt: dict, half_both: dict, orders: dict) -> d
         :math:`E_{11}`, :math:`E_{12}`, :math:`E_{22}`: the statistics of
         :func:`opensees_run` (``mean``, ``rms_mean``, ``rms_ubar`` [m]).
     orders : dict
-        Quantity -> ``(p, q)``, the orders in element length and time step.
+        Quantity -> ``(p, q)``, the orders in element length and time step; ``None`` for
+        an order that is not resolved (:func:`measured_orders`): that parameter is not
+        extrapolated.
 
     Returns
     -------
     dict
-        U per quantity [m] and the two corrections applied to the finest run
-        (``*_dx_correction``, ``*_dt_correction``) [m].
+        U per quantity [m], the two corrections applied to the finest run
+        (``*_dx_correction``, ``*_dt_correction``) [m] and ``*_unresolved`` [m]: for each
+        parameter not extrapolated, the last difference, which bounds the error the
+        finest run keeps in it if that error falls at least linearly.
     """
     out = {}
     for k in QUANTITIES:
         p, q = orders[k]
-        bdt = (coarse[k] - half_dt[k]) / (1 - 2.0 ** -q)          # b dt^q
-        adx = (half_dt[k] - half_both[k]) / (1 - 2.0 ** -p)       # a dx^p
-        cdt, cdx = bdt * 2.0 ** -q, adx * 2.0 ** -p               # carried by the fine run
+        d_dt, d_dx = coarse[k] - half_dt[k], half_dt[k] - half_both[k]
+        # an unresolved order (None): no extrapolation in that parameter; the last
+        # difference bounds the error the fine run keeps (for any order >= 1)
+        cdt = 0.0 if q is None else d_dt / (1 - 2.0 ** -q) * 2.0 ** -q     # b (dt/2)^q
+        cdx = 0.0 if p is None else d_dx / (1 - 2.0 ** -p) * 2.0 ** -p     # a (dx/2)^p
         out[k] = half_both[k] - cdt - cdx
         out[k + "_dt_correction"] = -cdt
         out[k + "_dx_correction"] = -cdx
+        out[k + "_unresolved"] = (abs(d_dt) if q is None else 0.0) + (abs(d_dx) if p is None else 0.0)
     return out
 
 
@@ -248,8 +256,8 @@ def _order(e):
 def convergence_study(case: dict = CONVERGENCE_CASE, progress=print) -> dict:
     """Run the OpenSees model of ``case`` varying one setting at a time.
 
-    The time step (1, 2, 4, 8 steps per element passage with elements of :data:`BASE_DX`),
-    the element length at a fixed step (1, 1/2, 1/4 of it; also with the shear layer,
+    The time step (1, 2, 4, 8, 16 steps per element passage with elements of
+    :data:`BASE_DX`), the element length at a fixed step (1, 1/2, 1/4, 1/8 of it; also with the shear layer,
     ``dx_shear``), the beam length beyond the load, and steps that are not a whole fraction
     of the element passage (aliasing).
 
@@ -274,8 +282,9 @@ def convergence_study(case: dict = CONVERGENCE_CASE, progress=print) -> dict:
     """
     out = {"case": case}
     series = {
-        "dt": [(1, ns, END_LENGTH) for ns in (1, 2, 4, 8)],
-        "dx": [(1, 8, END_LENGTH), (2, 4, END_LENGTH), (4, 2, END_LENGTH)],   # same dt
+        "dt": [(1, ns, END_LENGTH) for ns in (1, 2, 4, 8, 16)],
+        "dx": [(1, 8, END_LENGTH), (2, 4, END_LENGTH), (4, 2, END_LENGTH),
+               (8, 1, END_LENGTH)],                                            # same dt
         "end": [(1, 2, e) for e in (7.5, 15.0, 30.0, 60.0)],
         "aliasing": [(1, ns, END_LENGTH) for ns in (2.0, 2.05, 2.37, 2.5)],
     }
@@ -301,7 +310,12 @@ def convergence_study(case: dict = CONVERGENCE_CASE, progress=print) -> dict:
 
 
 def measured_orders(study: dict, shear: bool = False) -> dict:
-    """Return (p, q) per quantity: the last observed dx and dt orders, rounded to integers.
+    """Return (p, q) per quantity: the dx and dt orders that two ratios confirm.
+
+    An order is taken as measured when the last two observed orders of its series
+    (:func:`convergence_study`; three successive differences) round to the same integer;
+    otherwise it is ``None``, and :func:`extrapolate` does not extrapolate in that
+    parameter. One ratio alone is not a measurement.
 
     Parameters
     ----------
@@ -314,7 +328,11 @@ def measured_orders(study: dict, shear: bool = False) -> dict:
     Returns
     -------
     dict
-        Quantity -> ``(p, q)`` (int).
+        Quantity -> ``(p, q)`` (int, or ``None`` where not confirmed).
     """
+    def confirmed(o):
+        o = [x for x in o[-2:] if math.isfinite(x)]
+        return int(round(o[-1])) if len(o) == 2 and round(o[0]) == round(o[1]) else None
+
     dx = study["dx_shear_order" if shear else "dx_order"]
-    return {k: (int(round(dx[k][-1])), int(round(study["dt_order"][k][-1]))) for k in QUANTITIES}
+    return {k: (confirmed(dx[k]), confirmed(study["dt_order"][k])) for k in QUANTITIES}
