@@ -99,6 +99,34 @@ def test_extrapolate_recovers_the_limit_of_a_power_law():
             assert out[key + "_dx_correction"] == pytest.approx(-a * (dx / 2) ** p, rel=1e-9)
 
 
+def test_an_unmeasured_order_is_not_extrapolated():
+    # p = None: the fine run keeps its dx error (no Richardson in dx) and the last dx
+    # difference is reported as the bound of what is left; dt is still extrapolated
+    U, a, b, dx, dt, q = 1.0, 0.3, -2.0, 0.5, 0.1, 2
+
+    def E(h, k):
+        return {key: U + a * h ** 5 + b * k ** q for key in cc.QUANTITIES}
+    runs = E(dx, dt), E(dx, dt / 2), E(dx / 2, dt / 2)
+    out = cc.extrapolate(*runs, {k: (None, q) for k in cc.QUANTITIES})
+    for key in cc.QUANTITIES:
+        assert out[key] == pytest.approx(U + a * (dx / 2) ** 5, rel=1e-12)
+        assert out[key + "_dx_correction"] == 0.0
+        assert out[key + "_unresolved"] == pytest.approx(a * dx ** 5 * (1 - 2.0 ** -5))
+        assert out[key + "_unresolved"] >= abs(runs[2][key] - U - b * (dt / 2) ** q)
+    both = cc.extrapolate(*runs, {k: (5, q) for k in cc.QUANTITIES})
+    assert all(both[key + "_unresolved"] == 0.0 for key in cc.QUANTITIES)
+
+
+def test_an_order_counts_when_two_ratios_confirm_it():
+    # the rule of measured_orders: the last two observed orders round to the same integer
+    def study(dx, dt):
+        return {"dx_order": {k: dx for k in cc.QUANTITIES}, "dx_shear_order": {},
+                "dt_order": {k: dt for k in cc.QUANTITIES}}
+    assert cc.measured_orders(study([2.99, 2.66], [2.5, 1.9, 2.04]))["mean"] == (3, 2)
+    assert cc.measured_orders(study([4.91, 3.48], [1.97, 2.02]))["mean"] == (None, 2)
+    assert cc.measured_orders(study([4.91], [float("nan"), 2.0]))["mean"] == (None, None)
+
+
 def test_setup_is_validated():
     with pytest.raises(ParameterError, match="elements_per_wavelength"):
         opensees.FixedFrameSetup(elements_per_wavelength=2)
@@ -148,13 +176,14 @@ def test_book_side_recomputed_matches_the_stored(i):
 def test_book_and_opensees_agree_within_the_opensees_uncertainty():
     # the chapter's claim: for every case the periodic solver and the extrapolated OpenSees
     # value differ by less than what OpenSees is known to -- its own last correction (the
-    # error of its finest run) plus the change of its finest run from one period to the next
+    # error of its finest run), the last difference of a setting it does not extrapolate,
+    # plus the change of its finest run from one period to the next
     for row in DATA["cases"]:
         e, b = row["opensees"]["extrapolated"], row["book"]["periodic"]
         fine = row["opensees"]["runs"][-1]
         for k, change in (("mean", "mean_change"), ("rms_mean", "period_change")):
             diff = abs(b[k] - e[k])
-            unc = abs(fine[k] - e[k]) + fine[change] * abs(fine[k])
+            unc = abs(fine[k] - e[k]) + e[k + "_unresolved"] + fine[change] * abs(fine[k])
             assert diff <= unc, (row["case"], k, diff, unc)
 
 
