@@ -9,6 +9,7 @@ from scipy.integrate import quad
 
 import trackvib as tv
 from trackvib import cli
+from trackvib.domain_doubling import domain_doubling
 from trackvib.fem.discretisation import default_domain
 from trackvib.fem.periodic import harmonic_balance
 from trackvib.frf import frf
@@ -42,13 +43,20 @@ def test_small_amplitude_newmark(v, kappa):
     for m in ("periodic", "newmark")])      # newmark at 100 m/s: ~4 s (the fast tier skips it)
 def test_domain_doubling(method, v, kappa, A):
     """Doubling the FE domain changes the stationary rms by <= 0.1 % (issue 4)."""
+    d = domain_doubling(TRACK, v, kappa, A, method)
     xb, xf = default_domain(TRACK, v, 1e-6 if method == "periodic" else 1e-7)
     f = 1.0 if method == "periodic" else 2.0
-    r1 = single_harmonic(TRACK, v, kappa, A, method=method, domain=(f * xb, f * xf))
-    r2 = single_harmonic(TRACK, v, kappa, A, method=method, domain=(2 * f * xb, 2 * f * xf),
-                         Le=r1["Le"])
-    assert abs(r2["rms_z"] / r1["rms_z"] - 1) <= 1e-3
-    assert abs(r2["rms_u"] / r1["rms_u"] - 1) <= 1e-3
+    assert d["domain"] == pytest.approx((f * xb, f * xf), rel=1e-12)
+    assert abs(d["rms_z_change"]) <= 1e-3
+    assert abs(d["rms_u_change"]) <= 1e-3
+
+
+def test_domain_doubling_measures_a_short_domain():
+    # the check can fail: on a domain a tenth as long, doubling it changes the rms
+    xb, xf = default_domain(TRACK, 50.0, 1e-6)
+    r1 = single_harmonic(TRACK, 50.0, 0.2, 0.4, domain=(xb / 10, xf / 10))
+    r2 = single_harmonic(TRACK, 50.0, 0.2, 0.4, domain=(xb / 5, xf / 5), Le=r1["Le"])
+    assert abs(r2["rms_z"] / r1["rms_z"] - 1) > 1e-3 or abs(r2["rms_u"] / r1["rms_u"] - 1) > 1e-3
 
 
 def test_mesh_convergence():

@@ -33,6 +33,18 @@ def test_discrete_sum_adds_the_fe_error(track):
     assert 100 * ((1 + e1[1] / 100) / (1 + e0[1] / 100) - 1) == pytest.approx(-2.0, rel=1e-9)
 
 
+def test_column_is_the_sum_of_each_grid(track):
+    # the column computes sigma once per speed; each entry is discrete_sum_error on its own
+    grids = readings.psam_grids()[::40]
+    fe = [(0.5, -0.3), (1.0, 2.0)]
+    labels, err = readings.unnormalised_column(track, (25.0, 93.0), 5.0, grids, fe)
+    assert labels == [g[0] for g in grids] and err.shape == (len(grids), 2, 2)
+    for i, (_, k, w) in enumerate(grids):
+        for j, v in enumerate((25.0, 93.0)):
+            alone = readings.discrete_sum_error(track, v, 5.0, k, w, fe[j])
+            assert err[i, j] == pytest.approx(alone, rel=1e-12, abs=1e-12)
+
+
 def test_discrete_sum_bad_grid(track):
     with pytest.raises(ParameterError, match="kappa"):
         readings.discrete_sum_error(track, 50.0, 5.0, [0.0, 1.0], [0.5, 0.5])

@@ -27,9 +27,7 @@ ROOT = "<root>"
 LAYERS = [
     ("foundations", ["version", "choices", "errors", "validators", "linalg", "quadrature", "params",
                      "presets", "paper", "cache_entry", "cache", "progress", "store", "sweep",
-                     "gluing",
-                     # split3
-                     "fingerprint"]),
+                     "gluing", "fingerprint", "memo"]),
     ("closed-form model", ["dispersion", "fastroots", "green", "quasistatic", "derivation"]),
     ("perturbation method", ["field", "frf", "spectra", "covariance", "study", "volterra", "second_order",
                              "validity",
@@ -37,7 +35,7 @@ LAYERS = [
                              "green_operator", "pointloads", "frequency_integral", "ou_sampler"]),
     ("finite elements", ["fem"]),
     ("P-SAM and Monte Carlo", ["psam", "montecarlo", "opensees_beam", "opensees", "crosscheck", "crosscheck_store",
-                              "sensitivity", "readings"]),
+                              "sensitivity", "readings", "domain_doubling"]),
     ("transition zones", ["transition"]),
     ("shared results and report", ["results", "report", "plots"]),
     ("command line", ["cli_errors", "cli_options", "cli_montecarlo", "cli_transition", "cli_store",

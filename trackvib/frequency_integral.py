@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from .frf import frf
+from .memo import cached
 from .validators import check_positive, check_positive_array, check_speed
 from .params import Track
 from .errors import ParameterError
@@ -258,13 +259,15 @@ def adaptive_integral(f, nv, lo, hi, nodes, per_decade, tol, max_iter):
     return accepted, err, npan, unconverged
 
 
+@cached
 def sigma_bar_quad(track: Track, v: float, xc: float, spectrum="consistent", x=0.0,
                    epsrel=1e-10):
     r"""Return reference :math:`(\bar\sigma_z, \bar\sigma_u)` by adaptive quadrature (scipy ``quad``).
 
     Independent of :func:`frequency_rule`: the map :math:`\omega = (v/x_c)\tan\theta`
     absorbs the Lorentzian, :math:`\bar\sigma^2 = \frac{2}{\pi}\int_0^{\pi/2}|H(\omega)|^2 d\theta`
-    (times v for the printed reading), split at the FRF scales.  Slow; for tests.
+    (times v for the printed reading), split at the FRF scales.  Slow; for tests and the
+    spectra chapter, which ask for the same cases: cached (:func:`trackvib.memo.cached`).
 
     Parameters
     ----------

@@ -27,6 +27,7 @@ import math
 import numpy as np
 
 from .frf import frf
+from .memo import cached
 from .params import Track
 from .quadrature import trapezoid_weights
 from .errors import ParameterError
@@ -76,7 +77,7 @@ def psam_grids():
 
 
 def discrete_sum_error(track: Track, v: float, xc: float, kappa, weights,
-                       fe_error=(0.0, 0.0)) -> tuple[float, float]:
+                       fe_error=(0.0, 0.0), sigma=None) -> tuple[float, float]:
     r"""Relative error [%] of the unnormalised discrete sum against the integrated first-order :math:`\sigma`.
 
     The sum :math:`\sigma_d^2 = 2\sum_i w_i\,S_{KK}(\kappa_i)\,|H(\kappa_iv)|^2\,R_i` against
@@ -96,6 +97,9 @@ def discrete_sum_error(track: Track, v: float, xc: float, kappa, weights,
     fe_error : tuple of float, optional
         Relative first-order error [%] of the FE model's single-harmonic rms (vehicle,
         beam), taken the same at every wavenumber: :math:`R_i = (1 + e/100)^2`.
+    sigma : tuple of float, optional
+        :func:`trackvib.spectra.sigma_bar` at ``(v, xc)`` [m^3/N] if already known
+        (computed if not given).
 
     Returns
     -------
@@ -115,7 +119,7 @@ def discrete_sum_error(track: Track, v: float, xc: float, kappa, weights,
         raise ParameterError("kappa: a 1-D array of positive wavenumbers, one weight each")
     s = (xc / math.pi) / (1.0 + (xc * kappa) ** 2)       # S_KK / sigma_k^2, two-sided
     hz, hu = frf(track, v, kappa * v)
-    sz, su = (float(a) for a in sigma_bar(track, v, xc))
+    sz, su = (float(a) for a in (sigma_bar(track, v, xc) if sigma is None else sigma))
     out = []
     for h, sig, e in ((hz, sz, fe_error[0]), (hu, su, fe_error[1])):
         ms = 2.0 * np.sum(weights * s * np.abs(h) ** 2) * (1.0 + e / 100.0) ** 2
@@ -149,8 +153,9 @@ def unnormalised_column(track: Track, speeds, xc: float, grids=None, fe_error=No
     grids = psam_grids() if grids is None else grids
     speeds = list(speeds)
     fe = [(0.0, 0.0)] * len(speeds) if fe_error is None else list(fe_error)
-    err = np.array([[discrete_sum_error(track, v, xc, k, w, fe[j]) for j, v in enumerate(speeds)]
-                    for _, k, w in grids])
+    sig = [sigma_bar(track, v, xc) for v in speeds]          # the same for every grid
+    err = np.array([[discrete_sum_error(track, v, xc, k, w, fe[j], sig[j])
+                     for j, v in enumerate(speeds)] for _, k, w in grids])
     return [g[0] for g in grids], err
 
 
@@ -210,9 +215,13 @@ def pointload_sigma_error(track: Track, v: float, xc: float, tol: float,
     return out[0], out[1]
 
 
+@cached
 def pointload_column(track: Track, speeds, xc: float, tols=(0.1, 0.03, 0.01, 1e-3),
                      points_per_wavelength: float = 10.0):
     """:func:`pointload_sigma_error` for every truncation ``tol`` and speed.
+
+    Cached (:func:`trackvib.memo.cached`): the parameter-set chapter and the report rate the
+    same column.
 
     Parameters
     ----------

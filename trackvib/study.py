@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.signal import argrelmax, argrelmin
 
+from .memo import cached
 from .presets import preset
 from .spectra import sigma_bar
 
@@ -30,8 +31,12 @@ __all__ = ["figure_data", "dip_and_peak", "statement_checks", "STATEMENTS", "yes
            "dip_peak_counts"]
 
 
+@cached
 def figure_data(name: str, EIs, xcs, v, spectrum="consistent"):
     """Compute the data of Fig. 9 or Fig. 10 (Eq. 44 on a speed grid).
+
+    Cached (:func:`trackvib.memo.cached`): the parameter-study chapter and the report draw
+    the same figures.
 
     Parameters
     ----------
