@@ -68,13 +68,15 @@ def pytest_runtest_call(item):
 # of tests, which puts the 4-test PDF check, the longest file, near the end, where the other
 # worker has nothing left to do while it runs).  The longest files go first, longest first, so
 # the run ends with short files on both workers.  The PDF check reads the whole book into the
-# Sphinx environment that the browser check's HTML build then reuses
-# (``book/_ext/render.py``): the browser check comes after the heavy chapters, by which time
-# that environment is ready.
+# Sphinx environment that the HTML build of the API-reference check then reuses
+# (``book/_ext/render.py``), after the heavy chapters, by which time that environment is ready;
+# the browser check, which opens that HTML, comes two long files later, so that the HTML is
+# written by then and neither worker waits for the other's build.
 FIRST = ["tests/test_pdf.py",
          "book/second_order.ipynb", "book/report.ipynb", "book/montecarlo.ipynb",
          "tests/test_second_order.py", "book/spectra.ipynb", "book/which_parameters.ipynb",
-         "book/fem_model.ipynb", "tests/test_transition.py", "tests/test_browser.py"]
+         "tests/test_api_reference.py", "book/fem_model.ipynb", "tests/test_transition.py",
+         "tests/test_browser.py"]
 
 
 def pytest_collection_modifyitems(session, config, items):

@@ -84,6 +84,8 @@ def test_equations_typeset(pdf):
     assert info["math"] > 100 and info["typeset"] >= info["math"], \
         f"MathJax typeset {info['typeset']} of {info['math']} equations before printing"
     assert info["texerrors"] == 0, f"MathJax could not typeset {info['texerrors']} expressions"
+    # printed without the hidden MathML copy of each equation (book_pdf.print_page)
+    assert info["assistive"] == 0, f"{info['assistive']} hidden MathML copies on the printed page"
     raw = len(RAW_TEX.findall(text))
     assert raw <= info["tex_in_code"], \
         f"{raw} raw TeX markers in the PDF's text, only {info['tex_in_code']} of them in code"

@@ -13,6 +13,8 @@ one chapter per page break, page numbers in the footer).  Needs ``chromium`` on 
 from __future__ import annotations
 
 import argparse
+import json
+import re
 import sys
 from pathlib import Path
 
@@ -48,12 +50,34 @@ INSPECT = r"""(() => {
   return {math: document.querySelectorAll('div.math, span.math').length,
           typeset: document.querySelectorAll('mjx-container').length,
           texerrors: document.querySelectorAll('mjx-merror').length,
+          assistive: document.querySelectorAll('mjx-assistive-mml').length,
           tex_in_code: count(code),
           images: Array.from(document.images).filter(i => !(i.naturalWidth > 0)).map(i => i.src),
           figures: document.querySelectorAll('.bd-article img').length,
           chapters: Array.from(document.querySelectorAll('h1, h2')).filter(h => h.querySelector('.section-number'))
                     .map(h => h.textContent.replace('#', '').trim())};
 })()"""
+
+
+#: the MathJax configuration Sphinx writes into the page
+MATHJAX_CONFIG = re.compile(r"window\.MathJax = (\{.*?\})</script>", re.S)
+
+
+def print_page(page: str) -> str:
+    """The single page as printed: MathJax without the hidden MathML copy of every equation.
+
+    MathJax adds, for screen readers, an invisible MathML copy beside each typeset equation
+    (its assistive-MathML extension).  A printed page has no screen reader; without the copies
+    the page has a fifth fewer elements and prints in about three quarters of the time.  The
+    HTML book keeps them."""
+    match = MATHJAX_CONFIG.search(page)
+    if match is None:
+        raise AssertionError("book_pdf: the page has no 'window.MathJax = {...}' configuration")
+    config = json.loads(match.group(1))
+    options = config.setdefault("options", {})
+    options["enableAssistiveMml"] = False
+    options.setdefault("menuOptions", {}).setdefault("settings", {})["assistiveMml"] = False
+    return page[:match.start(1)] + json.dumps(config) + page[match.end(1):]
 
 
 def build_pdf(path: Path = PDF) -> dict:
@@ -64,7 +88,7 @@ def build_pdf(path: Path = PDF) -> dict:
     # the single page is written as <root doc>.html (book/intro.html) with links relative to the
     # output folder (_static/, _images/): served from there, a copy at the top resolves them
     page = html / "_book_pdf.html"
-    page.write_bytes((html / (render.toc_files()[0] + ".html")).read_bytes())
+    page.write_text(print_page((html / (render.toc_files()[0] + ".html")).read_text()))
     server = render.Server(html)
     browser = render.Chromium()
     try:
