@@ -37,6 +37,7 @@ import numpy as np
 
 from .params import Track
 from .errors import ParameterError
+from .memo import cached
 from .quadrature import gauss_legendre
 from .quasistatic import u_bar
 from .green_operator import Waves, green_waves, quasistatic_waves
@@ -201,8 +202,12 @@ def _rule(xc, spec):
     return theta_rule(nodes, xc, np.linspace(0.0, np.pi / 2, panels + 1))
 
 
+@cached
 def coefficients(track: Track, v: float, xc: float, n=DEFAULT_N) -> SecondOrder:
     r"""Compute the integrals :math:`I_1, I_2, I_3, P` and :math:`E[u_2]` for z and u(0) at one speed.
+
+    Cached (:func:`trackvib.memo.cached`): the second-order chapter, the report and the tests
+    ask for the same speeds and rules.
 
     Parameters
     ----------
