@@ -3,18 +3,25 @@
 Prints c2 for the vehicle and the beam at ``--v`` (verification track, x_c = 5 m) with the
 default rules, the best time of ``--repeat`` runs, the change when every rule is doubled
 (panels of both variables and nodes per panel: the accuracy), and the wall time of the
-whole validity map (6 tracks x 19 speeds, not written to disk).
+whole validity map (6 tracks x 19 speeds, not written to disk).  The coefficients are
+cached (``trackvib.memo``): the timed runs call the uncached function, and the map runs
+against an empty cache in a temporary directory, so that nothing is read from an earlier run.
 
     python benchmarks/bench_second_order.py [--v 50] [--repeat 5] [--no-map]
 """
 from __future__ import annotations
 
 import argparse
+import os
+import tempfile
 import time
 
 from trackvib import preset
-from trackvib.second_order import DEFAULT_N, coefficients
+from trackvib.second_order import DEFAULT_N
+from trackvib.second_order import coefficients as cached_coefficients
 from trackvib.validity import validity_map
+
+coefficients = cached_coefficients.__wrapped__          # computed every time
 
 
 def main():
@@ -41,10 +48,13 @@ def main():
     print(f"  time: best {min(times):.3f} s of {a.repeat} (median {sorted(times)[len(times) // 2]:.3f} s); "
           f"CPU time best {min(cpu):.3f} s")
     if not a.no_map:
-        t0 = time.perf_counter()
-        m = validity_map()
+        with tempfile.TemporaryDirectory(prefix="trackvib-bench-") as empty:
+            os.environ["TRACKVIB_CACHE"] = empty
+            t0 = time.perf_counter()
+            m = validity_map()
+            elapsed = time.perf_counter() - t0
         n = len(m["labels"]) * len(m["ratios"])
-        print(f"validity map: {n} coefficients in {time.perf_counter() - t0:.1f} s")
+        print(f"validity map: {n} coefficients in {elapsed:.1f} s")
 
 
 if __name__ == "__main__":
