@@ -7,7 +7,12 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from trackvib import DecayError, Track, roots, u_bar
+from trackvib import DecayError, ParameterError, Track, preset, roots, u_bar
+from trackvib.dispersion import free_wave_frequencies
+from trackvib.fem.elements import shape_functions
+from trackvib.field import S_KK, S_KK_moving
+from trackvib.frequency_integral import sigma_bar_quad
+from trackvib.volterra import chain
 from trackvib.cli import main
 
 logu = lambda lo, hi: st.floats(lo, hi).map(lambda e: 10.0 ** e)
@@ -70,3 +75,25 @@ def test_unconverged_frequency_integral_warns():
     assert info["unconverged_panels"] > 0 and np.isfinite(sz).all()
     _, _, info = sigma_bar(preset("verification"), 50.0, 5.0, return_info=True)
     assert info["unconverged_panels"] == 0
+
+
+
+TRACK = preset("verification")
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: S_KK(NAN, 5.0), "kappa"),
+    (lambda: S_KK_moving([1.0, INF], 50.0, 5.0), "omega"),
+    (lambda: sigma_bar_quad(TRACK, 50.0, 5.0, spectrum="printed"), "spectrum"),
+    (lambda: sigma_bar_quad(TRACK, 50.0, 5.0, x=NAN), "x"),
+    (lambda: free_wave_frequencies(TRACK, [0.1, NAN], 50.0), "K"),
+    (lambda: free_wave_frequencies(TRACK, 0.1, -1.0), "v"),
+    (lambda: chain(TRACK, NAN, [[0.1, 0.2]]), "v"),
+    (lambda: shape_functions(0.1, 1.0, deriv=4), "deriv"),
+], ids=["S_KK", "S_KK_moving", "quad spectrum", "quad x", "free waves K", "free waves v",
+        "chain", "shape functions"])
+def test_bad_input_is_named(call, name):
+    # bad input: a ParameterError naming the parameter, never a silent NaN
+    with pytest.raises(ParameterError, match=name):
+        call()

@@ -303,7 +303,13 @@ def free_wave_frequencies(track: Track, K, v) -> np.ndarray:
     -------
     ndarray, shape ``K.shape + (2,)``
         :math:`\omega_-` and :math:`\omega_+` [rad/s].
+
+    Raises
+    ------
+    ParameterError
+        If ``K`` is not finite or ``v`` is negative or not finite.
     """
-    K = np.asarray(K, dtype=float)
+    K = check_finite_array("K", K, "1/m")
+    v = float(check_speed(v, allow_zero=True))
     w = np.sqrt((track.EI * K ** 4 + track.G * K ** 2 + track.kbar) / track.m)
     return np.stack([-v * K - w, -v * K + w], axis=-1)

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import ParameterError
-from .validators import check_positive
+from .validators import check_finite_array, check_positive
 
 __all__ = ["C_kk", "S_KK", "S_KK_aliased", "S_KK_moving", "SPECTRUM_READINGS",
            "empirical_covariance", "empirical_spectrum"]
@@ -86,10 +86,10 @@ def S_KK(kappa, xc, sigma_k=1.0):
     Raises
     ------
     ParameterError
-        Unless ``xc`` and ``sigma_k`` are finite and > 0.
+        Unless ``kappa`` is finite and ``xc`` and ``sigma_k`` are finite and > 0.
     """
     xc, sigma_k = _positive_array("xc", xc), _positive_array("sigma_k", sigma_k)
-    kappa = np.asarray(kappa, dtype=float)
+    kappa = check_finite_array("kappa", kappa, "rad/m")
     return xc / np.pi * sigma_k ** 2 / (1.0 + (xc * kappa) ** 2)
 
 
@@ -174,7 +174,7 @@ def S_KK_moving(omega, v, xc, sigma_k=1.0, reading="consistent"):
     v = np.asarray(v, dtype=float)
     if not np.all(np.isfinite(v)) or np.any(v <= 0):
         raise ParameterError("v must be finite and > 0 m/s")
-    s = S_KK(np.asarray(omega, dtype=float) / v, xc, sigma_k)
+    s = S_KK(check_finite_array("omega", omega, "rad/s") / v, xc, sigma_k)
     return s / v if reading == "consistent" else s
 
 

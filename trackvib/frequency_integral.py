@@ -19,7 +19,8 @@ import numpy as np
 
 from .frf import frf
 from .memo import cached
-from .validators import check_positive, check_positive_array, check_speed
+from .field import SPECTRUM_READINGS
+from .validators import check_finite_array, check_positive, check_positive_array, check_speed
 from .params import Track
 from .errors import ParameterError
 from .quadrature import gauss_legendre
@@ -294,11 +295,16 @@ def sigma_bar_quad(track: Track, v: float, xc: float, spectrum="consistent", x=0
     Raises
     ------
     ParameterError
-        If ``v`` or ``xc`` is not finite and > 0.
+        If ``v``, ``xc`` or ``epsrel`` is not finite and > 0, ``x`` not finite, or
+        ``spectrum`` not one of the readings.
     """
     from scipy.integrate import quad      # a reference for tests: not imported by sigma_bar
     v = float(check_speed(v))
     xc = float(_check_xc(xc))
+    if spectrum not in SPECTRUM_READINGS:
+        raise ParameterError(f"spectrum must be one of {SPECTRUM_READINGS}, got {spectrum!r}")
+    x = float(check_finite_array("x", x, "m"))
+    epsrel = check_positive("epsrel", epsrel)
     ws = v / xc
     lo, hi = _scales(track, np.asarray(v))
     cuts = sorted({0.0, math.pi / 2} | {math.atan(s / ws) for s in

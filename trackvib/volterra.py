@@ -97,7 +97,13 @@ def chain(track: Track, v: float, kappas):
         ``[z_1, ..., z_n]`` [m], each shape S.
     h : Waves
         The last :math:`h_n(\tilde x)` [m].
+
+    Raises
+    ------
+    ParameterError
+        If ``v`` is not finite and > 0.
     """
+    _check(v, track)
     kappas = np.asarray(kappas, float)
     S, n = kappas.shape[:-1], kappas.shape[-1]
     h = quasistatic_waves(track, v, S)

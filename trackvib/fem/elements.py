@@ -101,7 +101,7 @@ def shape_functions(x, L: float, deriv: int = 0) -> np.ndarray:
 
     Raises
     ------
-    ValueError
+    ParameterError
         If ``deriv`` is not 0..3.
     """
     xi = np.asarray(x, dtype=float) / L
@@ -118,7 +118,7 @@ def shape_functions(x, L: float, deriv: int = 0) -> np.ndarray:
         one = np.ones_like(xi)
         N = [12 / L**3 * one, 6 / L**2 * one, -12 / L**3 * one, 6 / L**2 * one]
     else:
-        raise ValueError("deriv must be 0..3")
+        raise ParameterError(f"deriv (the derivative order) must be 0, 1, 2 or 3, got {deriv!r}")
     return np.stack(N, axis=-1)
 
 
