@@ -117,13 +117,15 @@ def test_an_unmeasured_order_is_not_extrapolated():
     assert all(both[key + "_unresolved"] == 0.0 for key in cc.QUANTITIES)
 
 
-def test_an_order_counts_when_two_ratios_confirm_it():
-    # the rule of measured_orders: the last two observed orders round to the same integer
+def test_an_order_counts_when_two_observed_orders_confirm_it():
+    # the rule of measured_orders: the last two observed orders within ORDER_TOLERANCE
+    # (a quarter) of the same integer
     def study(dx, dt):
         return {"dx_order": {k: dx for k in cc.QUANTITIES}, "dx_shear_order": {},
                 "dt_order": {k: dt for k in cc.QUANTITIES}}
-    assert cc.measured_orders(study([2.99, 2.66], [2.5, 1.9, 2.04]))["mean"] == (3, 2)
-    assert cc.measured_orders(study([4.91, 3.48], [1.97, 2.02]))["mean"] == (None, 2)
+    assert cc.measured_orders(study([3.1, 2.9], [2.5, 1.9, 2.04]))["mean"] == (3, 2)
+    assert cc.measured_orders(study([2.99, 2.66], [1.97, 2.02]))["mean"] == (None, 2)
+    assert cc.measured_orders(study([4.91, 3.48], [2.3, 1.9]))["mean"] == (None, None)
     assert cc.measured_orders(study([4.91], [float("nan"), 2.0]))["mean"] == (None, None)
 
 

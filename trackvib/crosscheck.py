@@ -36,7 +36,7 @@ from .quasistatic import u_bar
 
 __all__ = ["CASES", "case_track", "book_side", "opensees_side", "extrapolate",
            "convergence_study", "measured_orders", "opensees_run", "QUANTITIES", "BASE_DX",
-           "STEPS_PER_ELEMENT", "SHEAR_G", "TRAVEL_TIME", "END_LENGTH", "CONVERGENCE_CASE"]
+           "STEPS_PER_ELEMENT", "SHEAR_G", "ORDER_TOLERANCE", "TRAVEL_TIME", "END_LENGTH", "CONVERGENCE_CASE"]
 
 #: shear stiffness [N] of the two cases with the shear layer (the verification value)
 SHEAR_G = 5e6
@@ -166,6 +166,8 @@ def opensees_run(case, n_factor, steps_per_element, end=END_LENGTH, travel_time=
 
 
 QUANTITIES = ("mean", "rms_mean", "rms_ubar")
+#: how far from an integer an observed order may be for :func:`measured_orders`
+ORDER_TOLERANCE = 0.25
 
 
 def extrapolate(coarse: dict, half_dt: dict, half_both: dict, orders: dict) -> dict:
@@ -310,12 +312,13 @@ def convergence_study(case: dict = CONVERGENCE_CASE, progress=print) -> dict:
 
 
 def measured_orders(study: dict, shear: bool = False) -> dict:
-    """Return (p, q) per quantity: the dx and dt orders that two ratios confirm.
+    """Return (p, q) per quantity: the dx and dt orders that two observed orders confirm.
 
     An order is taken as measured when the last two observed orders of its series
-    (:func:`convergence_study`; three successive differences) round to the same integer;
-    otherwise it is ``None``, and :func:`extrapolate` does not extrapolate in that
-    parameter. One ratio alone is not a measurement.
+    (:func:`convergence_study`; three successive differences) both lie within
+    :data:`ORDER_TOLERANCE` of the same integer; otherwise it is ``None``, and
+    :func:`extrapolate` does not extrapolate in that parameter.  One observed order alone is
+    not a measurement.
 
     Parameters
     ----------
@@ -332,7 +335,10 @@ def measured_orders(study: dict, shear: bool = False) -> dict:
     """
     def confirmed(o):
         o = [x for x in o[-2:] if math.isfinite(x)]
-        return int(round(o[-1])) if len(o) == 2 and round(o[0]) == round(o[1]) else None
+        if len(o) < 2:
+            return None
+        p = round(o[-1])
+        return int(p) if all(abs(x - p) <= ORDER_TOLERANCE for x in o) else None
 
     dx = study["dx_shear_order" if shear else "dx_order"]
     return {k: (confirmed(dx[k]), confirmed(study["dt_order"][k])) for k in QUANTITIES}
