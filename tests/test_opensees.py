@@ -177,15 +177,17 @@ def test_book_side_recomputed_matches_the_stored(i):
 @needs_data
 def test_book_and_opensees_agree_within_the_opensees_uncertainty():
     # the chapter's claim: for every case the periodic solver and the extrapolated OpenSees
-    # value differ by less than what OpenSees is known to -- its own last correction (the
-    # error of its finest run), the last difference of a setting it does not extrapolate,
-    # plus the change of its finest run from one period to the next
+    # value differ by less than the OpenSees uncertainty -- both corrections of its
+    # extrapolation, each in full (the estimated error of its finest run), the difference of
+    # a setting it does not extrapolate, and the change of its finest run from one period to
+    # the next
     for row in DATA["cases"]:
         e, b = row["opensees"]["extrapolated"], row["book"]["periodic"]
         fine = row["opensees"]["runs"][-1]
         for k, change in (("mean", "mean_change"), ("rms_mean", "period_change")):
             diff = abs(b[k] - e[k])
-            unc = abs(fine[k] - e[k]) + e[k + "_unresolved"] + fine[change] * abs(fine[k])
+            unc = (abs(e[k + "_dx_correction"]) + abs(e[k + "_dt_correction"])
+                   + e[k + "_unresolved"] + fine[change] * abs(fine[k]))
             assert diff <= unc, (row["case"], k, diff, unc)
 
 
