@@ -48,11 +48,18 @@ def main():
     print(f"  time: best {min(times):.3f} s of {a.repeat} (median {sorted(times)[len(times) // 2]:.3f} s); "
           f"CPU time best {min(cpu):.3f} s")
     if not a.no_map:
+        before = os.environ.get("TRACKVIB_CACHE")
         with tempfile.TemporaryDirectory(prefix="trackvib-bench-") as empty:
             os.environ["TRACKVIB_CACHE"] = empty
-            t0 = time.perf_counter()
-            m = validity_map()
-            elapsed = time.perf_counter() - t0
+            try:
+                t0 = time.perf_counter()
+                m = validity_map()
+                elapsed = time.perf_counter() - t0
+            finally:                                 # the caller's cache again
+                if before is None:
+                    os.environ.pop("TRACKVIB_CACHE")
+                else:
+                    os.environ["TRACKVIB_CACHE"] = before
         n = len(m["labels"]) * len(m["ratios"])
         print(f"validity map: {n} coefficients in {elapsed:.1f} s")
 

@@ -10,8 +10,9 @@ that cannot be written only costs the caching: the call is then computed directl
 
 It is used where the same slow computation appears in a chapter and in a test (the
 adaptive-quadrature references of :func:`trackvib.spectra.sigma_bar`, the curves of
-Figs. 9-10, the domain-doubling check of the finite-element solvers, the readings of the
-V = 0.01 column): one run of the test suite computes each of them once.
+Figs. 9-10, the second-order coefficients, the domain-doubling check of the finite-element
+solvers, the point-load reading of the V = 0.01 column): one run of the test suite computes
+each of them once.
 """
 from __future__ import annotations
 
